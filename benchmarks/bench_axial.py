@@ -24,13 +24,14 @@ from timing import median_time  # noqa: E402
 
 from pmcalc import Q_  # noqa: E402
 from pmcalc.axial_module import design_module  # noqa: E402
-from pmcalc.cam_explorer import CamExplorer  # noqa: E402
+from pmcalc.report.explorers.cam import CamExplorer  # noqa: E402
 
 
 def main(n=3600):
     module = design_module()
     c = module.cam
-    S, r, m, A, mp, mu = c._S, c._r, c.harmonics, module._A, module._m, module.friction
+    S, r, m, mu = c.stroke_si, c.radius_si, c.harmonics, module.friction
+    A, mp = module.piston_area_si, module.piston_mass_si
     dp, omega = Q_(600, "psi").to("Pa").m, Q_(200, "rpm").to("rad/s").m
     th = np.arange(n) * 2 * math.pi / n
 
@@ -41,9 +42,9 @@ def main(n=3600):
         tan = s * m * S / (2 * r) * np.sin(m * th)
         return s * force * r * (tan - mu) / (1 + mu * tan)
 
-    assert np.allclose(module._torque_si(th, dp, omega), baseline(), rtol=1e-12, atol=1e-12)
+    assert np.allclose(module.torque_si(th, dp, omega), baseline(), rtol=1e-12, atol=1e-12)
     t_base = median_time(baseline)
-    t_si = median_time(lambda: module._torque_si(th, dp, omega))
+    t_si = median_time(lambda: module.torque_si(th, dp, omega))
     thq = Q_(np.degrees(th), "deg")
     t_public = median_time(lambda: module.torque(thq, Q_(600, "psi"), Q_(200, "rpm")))
     t_mean = median_time(lambda: module.mean_torque(Q_(600, "psi"), Q_(200, "rpm")), repeat=5, number=2)

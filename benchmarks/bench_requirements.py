@@ -24,7 +24,7 @@ from timing import median_time  # noqa: E402
 from pmcalc import Q_  # noqa: E402
 from pmcalc import requirements as req  # noqa: E402
 from pmcalc.equations import numeric  # noqa: E402
-from pmcalc.requirements_explorer import RequirementsExplorer  # noqa: E402
+from pmcalc.report.explorers.requirements import RequirementsExplorer  # noqa: E402
 
 
 def main(n=100_000):

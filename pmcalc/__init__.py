@@ -4,8 +4,8 @@ Quantities in and out (one pint registry, :data:`ureg`); equations stated and
 derived by sympy (:func:`equation`); numerics lambdified from them.
 """
 
+from .core.units import Q_, ureg
 from .equations import equation
-from .units import Q_, ureg
 
 __all__ = ["Q_", "equation", "ureg"]
 __version__ = "0.1.0"

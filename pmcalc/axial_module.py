@@ -21,6 +21,14 @@ rise-return period by adaptive quadrature (breakpoints at the dwells, where the
 torque has kinks). The motor statistics use a uniform periodic grid, whose mean is
 the trapezoidal rule of a periodic function (exact to the grid's resolution of
 the kinks: checked against the quadrature in the tests).
+
+The SI core
+-----------
+Members ending in ``_si`` take and return coherent SI floats (rad, Pa, rad/s, N,
+N m) without unit handling or validation: ``AxialModule.piston_area_si``,
+``piston_mass_si``, ``displacement_si``, :meth:`AxialModule.axial_force_si`,
+:meth:`AxialModule.torque_si`, :meth:`AxialModule.mean_torque_si` and
+:meth:`Motor.torque_si`. The word-named methods validate quantities and call them.
 """
 
 from __future__ import annotations
@@ -34,15 +42,16 @@ import pint
 from scipy import integrate
 
 from . import forces
-from .data import Parameter, load_parameters
-from .equations import numeric
-from .equations.axial import ideal_mean_torque
-from .equations.registry import NumericForm
-from .kinematics import CamLaw, angle, cam, speed
-from .quantities import arg
-from .units import Q_, require_range, sigfig
+from .core.data import Parameter, load_parameters
+from .core.quantities import angle, arg, count, result, speed
+from .core.quantities import friction as friction_coefficient
+from .core.units import Q_, sigfig
+from .equations import relation
+from .equations.axial import displacement_relation, mean_torque_relation
+from .kinematics import LAWS, CamLaw, cam
 
-__all__ = ["AxialModule", "Motor", "StartUp", "TorqueStats", "design", "design_module"]
+__all__ = ["AxialModule", "Motor", "PhasingRow", "StartUp", "TorqueStats", "design", "design_module",
+           "law_study", "phasing_study"]
 
 GRID = 3600  # points per revolution of the uniform grids (0.1 deg)
 AT_REST = Q_(0.0, "rpm")  # the default speed: no inertia
@@ -54,10 +63,39 @@ def design() -> dict[str, Parameter]:
     return load_parameters("axial_module.toml")
 
 
-@cache
-def _ideal_mean():
-    _, mean, _ = ideal_mean_torque()
-    return NumericForm(mean, "T_bar")
+def grid_si(points: int = GRID):
+    """The uniform periodic grid of one revolution (rad), endpoint excluded."""
+    return np.arange(points) * 2 * math.pi / points
+
+
+def _mu(friction):
+    return None if friction is None else float(friction_coefficient(friction))
+
+
+@dataclass(frozen=True)
+class TorqueStats:
+    """Mean, minimum and maximum torque over a revolution, the ripple (max - min) / mean, and the
+    rotor angle per revolution over which the torque is negative (absorbed)."""
+
+    mean: pint.Quantity
+    minimum: pint.Quantity
+    maximum: pint.Quantity
+    absorbing: pint.Quantity = Q_(0.0, "deg")
+
+    @property
+    def ripple(self) -> float:
+        return float((self.maximum - self.minimum) / self.mean)
+
+    @classmethod
+    def of(cls, torque_si, mean_si: float | None = None) -> TorqueStats:
+        """From a torque (N m) on a uniform periodic grid of a revolution; its mean is the grid mean
+        (the trapezoidal rule of a periodic function) unless ``mean_si`` (a quadrature) is given."""
+        t = np.asarray(torque_si, dtype=float)
+        # Rounding residues (|T| < 1e-9 of the peak) are zeros: they would print as -7.7e-14.
+        t = np.where(np.abs(t) < 1e-9 * np.abs(t).max(), 0.0, t)
+        mean = float(t.mean()) if mean_si is None else mean_si
+        return cls(mean=result(mean, "T_r"), minimum=result(t.min(), "T_r"), maximum=result(t.max(), "T_r"),
+                   absorbing=Q_(np.count_nonzero(t < 0) * 360.0 / t.size, "deg"))
 
 
 @dataclass(frozen=True)
@@ -79,19 +117,17 @@ class AxialModule:
 
     def __post_init__(self):
         # Validate once, keep SI floats for the inner loops.
-        object.__setattr__(self, "_A", float(arg(self.piston_area, "piston_area", "A_p")))
-        object.__setattr__(self, "_m", float(arg(self.piston_mass, "piston_mass", "m_p")))
-        object.__setattr__(self, "friction", float(forces.friction_coefficient(self.friction)))
+        object.__setattr__(self, "piston_area_si", float(arg(self.piston_area, "piston_area", "A_p")))
+        object.__setattr__(self, "piston_mass_si", float(arg(self.piston_mass, "piston_mass", "m_p")))
+        object.__setattr__(self, "friction", float(friction_coefficient(self.friction)))
+        object.__setattr__(self, "displacement_si", float(relation(displacement_relation, "D_p")(
+            m=self.cam.harmonics, A_p=self.piston_area_si, S=self.cam.stroke_si)))
 
     @classmethod
     def from_geometry(cls, cam: CamLaw, liner_bore, rotor_diameter, piston_mass, friction):
         """A module whose annular piston fills the liner bore around the rotor."""
-        bore = arg(liner_bore, "liner_bore", "r")
-        rotor = arg(rotor_diameter, "rotor_diameter", "r")
-        if rotor >= bore:
-            raise ValueError(f"rotor_diameter = {sigfig(Q_(rotor, 'm').to('in').m)} in is outside the valid "
-                             f"range (0, {sigfig(Q_(bore, 'm').to('in').m)}) in: it must be smaller than the "
-                             "liner bore")
+        bore = arg(liner_bore, "liner_bore", "d_l")
+        rotor = arg(rotor_diameter, "rotor_diameter", "d_r", high=float(bore))
         area = Q_(math.pi / 4 * (bore**2 - rotor**2), "m**2").to("in**2")
         return cls(cam, area, piston_mass, friction)
 
@@ -99,6 +135,9 @@ class AxialModule:
     def from_data(cls, **overrides) -> AxialModule:
         """The module of ``data/axial_module.toml``; keywords override a value (e.g. ``law="cycloidal"``)."""
         d = {k: p.value for k, p in design().items()}
+        unknown = set(overrides) - set(d)
+        if unknown:
+            raise TypeError(f"no design value {sorted(unknown)} in axial_module.toml; known: {sorted(d)}")
         d.update(overrides)
         c = cam(d["law"], d["stroke"], d["cam_radius"], d["harmonics"])
         return cls.from_geometry(c, d["liner_bore"], d["rotor_diameter"], d["piston_mass"],
@@ -108,87 +147,89 @@ class AxialModule:
         """A copy with some fields changed (``cam``, ``friction``, ...)."""
         return replace(self, **changes)
 
-    # -- derived quantities --------------------------------------------------------------------
-    @property
-    def displacement(self):
-        """Ideal displacement per revolution, D = 2 m A_p S (in**3/rev)."""
-        d = 2 * self.cam.harmonics * self._A * self.cam._S
-        # Built in m**3/rev directly: a bare volume converted to per-rev would gain 2 pi.
-        return Q_(d, "m**3/rev").to("in**3/rev")
-
-    def ideal_mean_torque(self, differential_pressure):
-        """dp D / (2 pi): the mean torque without friction or inertia (ft*lbf)."""
-        dp = _dp(differential_pressure)
-        t = _ideal_mean()(D_p=self.displacement.to("m**3/rev").m, p_1=dp, p_2=0.0)
-        return Q_(t, "N*m").to("ft*lbf")
-
-    def ideal_flow(self, rotary_speed):
-        """D N: the flow the module swallows at a speed, without leakage (gpm)."""
-        return (self.displacement * Q_(speed(rotary_speed), "rad/s")).to("gpm")
-
     # -- SI core ---------------------------------------------------------------------------------
-    def _force_si(self, th, dp, omega):
-        """F_A = F_R of eq. (11) with the valving above (N)."""
-        valve = self.cam._stroke_sign(th)
-        zdd = self.cam._a(th) * omega**2
-        return numeric(11, "F_R")(A_p=self._A, p_1=np.where(valve > 0, dp, 0.0),
-                                  p_2=np.where(valve < 0, dp, 0.0), m_p=self._m, zddot=zdd)
+    def axial_force_si(self, th, dp, omega):
+        """F_A = F_R of eq. (11) with the valving above (N), at rotor angles th (rad), dp (Pa), omega (rad/s)."""
+        valve = self.cam.stroke_direction(th)
+        zdd = self.cam.acceleration_si(th) * omega**2
+        return forces.piston_reaction_si(self.piston_area_si, np.where(valve > 0, dp, 0.0),
+                                         np.where(valve < 0, dp, 0.0), self.piston_mass_si, zdd)
 
-    def _torque_si(self, th, dp, omega, mu=None):
+    def torque_si(self, th, dp, omega, mu=None):
+        """The torque on the rotor, eq. (15) (N m, negative: absorbed); ``mu`` overrides the friction.
+
+        Raises ValueError where the contact wedges (:func:`pmcalc.forces.check_wedge`).
+        """
         mu = self.friction if mu is None else mu
-        F_A = self._force_si(th, dp, omega)
-        phi = self.cam._phi(th)
+        F_A = self.axial_force_si(th, dp, omega)
+        phi = self.cam.pressure_angle_si(th)
         if np.any(forces.wedged(F_A, phi, mu)):
             forces.check_wedge(F_A, phi, mu)
-        return forces.torque_si(F_A, phi, self.cam._r, mu)
+        return forces.torque_si(F_A, phi, self.cam.radius_si, mu)
 
-    def _mean_si(self, dp, omega, mu=None) -> float:
+    def mean_torque_si(self, dp, omega, mu=None) -> float:
+        """The mean torque over a revolution (N m), by adaptive quadrature over one rise-return period."""
         beta = math.pi / self.cam.harmonics
         # One rise-return period is a whole number of them per revolution; kinks at the dwells.
-        value, _ = integrate.quad(lambda t: float(self._torque_si(t, dp, omega, mu)), 0.0, 2 * beta,
+        value, _ = integrate.quad(lambda t: float(self.torque_si(t, dp, omega, mu)), 0.0, 2 * beta,
                                   points=[beta / 2, beta, 1.5 * beta], limit=200, epsabs=1e-10, epsrel=1e-10)
         return value / (2 * beta)
 
+    def ideal_mean_torque_si(self, dp) -> float:
+        """dp D / (2 pi) (N m)."""
+        return float(relation(mean_torque_relation, "T_bar")(D_p=self.displacement_si, p_1=dp, p_2=0.0))
+
     # -- public ------------------------------------------------------------------------------------
+    @property
+    def displacement(self):
+        """Ideal displacement per revolution, D = 2 m A_p S (in**3/rev)."""
+        return result(self.displacement_si, "D_p")
+
+    def ideal_mean_torque(self, differential_pressure):
+        """dp D / (2 pi): the mean torque without friction or inertia (ft*lbf)."""
+        return result(self.ideal_mean_torque_si(differential_pressure_si(differential_pressure)), "T_bar")
+
+    def ideal_flow(self, rotary_speed):
+        """D N: the flow the module swallows at a speed, without leakage (gpm)."""
+        return (self.displacement * Q_(float(speed(rotary_speed)), "rad/s")).to("gpm")
+
     def axial_force(self, theta, differential_pressure, rotary_speed=AT_REST):
         """Axial force on the cam, F_A = F_R of eq. (11) (lbf); inertia at the rotary speed."""
-        return Q_(self._force_si(angle(theta), _dp(differential_pressure), speed(rotary_speed)), "N").to("lbf")
+        f = self.axial_force_si(angle(theta), differential_pressure_si(differential_pressure), speed(rotary_speed))
+        return result(f, "F_A")
 
     def torque(self, theta, differential_pressure, rotary_speed=AT_REST, friction=None):
         """Torque on the rotor, eq. (15) (ft*lbf; negative: absorbed). ``friction`` overrides mu."""
-        mu = None if friction is None else float(forces.friction_coefficient(friction))
-        t = self._torque_si(angle(theta), _dp(differential_pressure), speed(rotary_speed), mu)
-        return Q_(t, "N*m").to("ft*lbf")
+        t = self.torque_si(angle(theta), differential_pressure_si(differential_pressure), speed(rotary_speed),
+                           _mu(friction))
+        return result(t, "T_r")
 
     def mean_torque(self, differential_pressure, rotary_speed=AT_REST, friction=None):
         """Mean torque over a revolution by quadrature (ft*lbf)."""
-        mu = None if friction is None else float(forces.friction_coefficient(friction))
-        t = self._mean_si(float(_dp(differential_pressure)), float(speed(rotary_speed)), mu)
-        return Q_(t, "N*m").to("ft*lbf")
+        t = self.mean_torque_si(float(differential_pressure_si(differential_pressure)), float(speed(rotary_speed)),
+                                _mu(friction))
+        return result(t, "T_bar")
 
     def mechanical_efficiency(self, differential_pressure, rotary_speed=AT_REST) -> float:
         """Mean torque with friction over the ideal dp D / (2 pi)."""
         return float(self.mean_torque(differential_pressure, rotary_speed)
                      / self.ideal_mean_torque(differential_pressure))
 
+    def stats(self, differential_pressure, rotary_speed=AT_REST, friction=None) -> TorqueStats:
+        """Mean (by quadrature), minimum, maximum and absorbing angle of the torque over a revolution."""
+        dp, omega = float(differential_pressure_si(differential_pressure)), float(speed(rotary_speed))
+        mu = _mu(friction)
+        return TorqueStats.of(self.torque_si(grid_si(), dp, omega, mu), self.mean_torque_si(dp, omega, mu))
 
-def _dp(differential_pressure):
-    x = arg(differential_pressure, "differential_pressure", "p_1")
-    return require_range(x, "differential_pressure", "psi", 0.0, math.inf, low_inclusive=True,
-                                scale=float(Q_(1, "Pa").to("psi").m))
+    def peak_inertia_force(self, rotary_speed):
+        """The largest |m_p a omega^2| over a revolution (lbf): the piston's inertia at a constant speed."""
+        omega = float(speed(rotary_speed))
+        return result(self.piston_mass_si * self.cam.peak_acceleration_si() * omega**2, "F_A")
 
 
-@dataclass(frozen=True)
-class TorqueStats:
-    """Mean, minimum and maximum torque over a revolution, and the ripple (max - min) / mean."""
-
-    mean: pint.Quantity
-    minimum: pint.Quantity
-    maximum: pint.Quantity
-
-    @property
-    def ripple(self) -> float:
-        return float((self.maximum - self.minimum) / self.mean)
+def differential_pressure_si(value):
+    """A differential pressure quantity across a module or motor as Pa (>= 0), named ``differential_pressure``."""
+    return arg(value, "differential_pressure", "Delta_p_m")
 
 
 @dataclass(frozen=True)
@@ -221,38 +262,43 @@ class Motor:
     modules: int
 
     def __post_init__(self):
-        n = self.modules
-        if not (isinstance(n, int | np.integer) and not isinstance(n, bool) and n >= 1):
-            raise ValueError(f"modules = {n!r} is outside the valid range: a positive integer")
+        if isinstance(self.modules, bool) or not isinstance(self.modules, int | np.integer):
+            raise ValueError(f"modules = {self.modules!r} is outside the valid range: a positive integer")
+        object.__setattr__(self, "modules", count(self.modules, "modules"))
+
+    @property
+    def phases_si(self):
+        """The rotor angle by which each module's cam is turned (rad)."""
+        return np.arange(self.modules) * (math.pi / self.module.cam.harmonics) / self.modules
 
     @property
     def phases(self):
         """The rotor angle by which each module's cam is turned (deg)."""
-        beta = math.pi / self.module.cam.harmonics
-        return Q_(np.arange(self.modules) * beta / self.modules, "rad").to("deg")
+        return Q_(self.phases_si, "rad").to("deg")
 
     @property
     def displacement(self):
         return self.module.displacement * self.modules
 
-    def _torque_si(self, th, dp, omega, mu=None):
+    def torque_si(self, th, dp, omega, mu=None):
+        """The rotor torque (N m), the sum of the phased modules' (SI floats in, as AxialModule.torque_si)."""
         th = np.asarray(th, dtype=float)
-        return sum(self.module._torque_si(th - p, dp, omega, mu) for p in self.phases.to("rad").m)
+        return sum(self.module.torque_si(th - p, dp, omega, mu) for p in self.phases_si)
 
     def torque(self, theta, differential_pressure, rotary_speed=AT_REST, friction=None):
         """The rotor torque, the sum of the modules' (ft*lbf)."""
-        mu = None if friction is None else float(forces.friction_coefficient(friction))
-        t = self._torque_si(angle(theta), _dp(differential_pressure), speed(rotary_speed), mu)
-        return Q_(t, "N*m").to("ft*lbf")
+        t = self.torque_si(angle(theta), differential_pressure_si(differential_pressure), speed(rotary_speed),
+                           _mu(friction))
+        return result(t, "T_r")
 
     def grid(self):
         """The uniform periodic grid of one revolution (deg), endpoint excluded."""
-        return Q_(np.arange(GRID) * 360.0 / GRID, "deg")
+        return Q_(np.degrees(grid_si()), "deg")
 
     def stats(self, differential_pressure, rotary_speed=AT_REST, friction=None) -> TorqueStats:
         """Mean (uniform periodic grid), minimum and maximum of the rotor torque."""
-        t = self.torque(self.grid(), differential_pressure, rotary_speed, friction).to("ft*lbf")
-        return TorqueStats(mean=t.mean(), minimum=t.min(), maximum=t.max())
+        dp, omega = float(differential_pressure_si(differential_pressure)), float(speed(rotary_speed))
+        return TorqueStats.of(self.torque_si(grid_si(), dp, omega, _mu(friction)))
 
     def start_up(self, differential_pressure, friction=None) -> StartUp:
         """Can the motor start from every rotor angle? The torque at rest must be positive everywhere.
@@ -261,14 +307,50 @@ class Motor:
         that is self-locking there (tan|phi| <= mu) adds a negative torque, since the
         others must drag it; kinetic and static friction are taken as equal.
         """
-        mu = self.module.friction if friction is None else float(forces.friction_coefficient(friction))
-        theta = self.grid()
-        t = self.torque(theta, differential_pressure, Q_(0, "rpm"), mu).to("ft*lbf")
+        mu = self.module.friction if friction is None else _mu(friction)
+        theta = grid_si()
+        t = self.torque_si(theta, float(differential_pressure_si(differential_pressure)), 0.0, mu)
         # The first of the (equal, by symmetry) minima, so that rounding noise cannot pick another.
-        i = int(np.flatnonzero(t.m <= t.m.min() + 1e-9 * np.abs(t.m).max())[0])
-        blocked = Q_(np.count_nonzero(t.m <= 0) * 360.0 / GRID, "deg")
-        return StartUp(modules=self.modules, friction=mu, can_start=bool(t.m.min() > 0), minimum=t[i],
-                       at_angle=theta[i], blocked=blocked)
+        i = int(np.flatnonzero(t <= t.min() + 1e-9 * np.abs(t).max())[0])
+        blocked = Q_(np.count_nonzero(t <= 0) * 360.0 / GRID, "deg")
+        return StartUp(modules=self.modules, friction=mu, can_start=bool(t.min() > 0), minimum=result(t[i], "T_r"),
+                       at_angle=Q_(np.degrees(theta[i]), "deg"), blocked=blocked)
+
+
+@dataclass(frozen=True)
+class PhasingRow:
+    """A motor of ``modules`` phased modules: its running statistics and its start-up at each friction."""
+
+    modules: int
+    phase_step: pint.Quantity
+    displacement: pint.Quantity
+    running: TorqueStats
+    start: dict  # friction -> StartUp
+
+
+def phasing_study(module: AxialModule, differential_pressure, rotary_speed, modules=(1, 2, 3, 4),
+                  frictions=()) -> list[PhasingRow]:
+    """Motors of 1, 2, ... phased modules: running torque at the speed, start-up at rest for each friction.
+
+    >>> from pmcalc import Q_
+    >>> rows = phasing_study(design_module(), Q_(600, "psi"), Q_(200, "rpm"), (1, 2), (0.05,))
+    >>> [r.start[0.05].can_start for r in rows]
+    [False, True]
+    """
+    rows = []
+    for n in modules:
+        motor = Motor(module, n)
+        rows.append(PhasingRow(modules=n, phase_step=module.cam.rise_angle / n, displacement=motor.displacement,
+                               running=motor.stats(differential_pressure, rotary_speed),
+                               start={mu: motor.start_up(differential_pressure, mu) for mu in frictions}))
+    return rows
+
+
+def law_study(module: AxialModule, differential_pressure, rotary_speed, modules=(1, 2, 3, 4)) -> dict:
+    """The same study for each cam law at the module's stroke, radius and harmonics: law -> [PhasingRow]."""
+    c = module.cam
+    return {law: phasing_study(module.with_(cam=cam(law, c.stroke, c.radius, c.harmonics)), differential_pressure,
+                               rotary_speed, modules, (module.friction,)) for law in LAWS}
 
 
 def design_module(**overrides) -> AxialModule:
@@ -280,7 +362,7 @@ def design_module(**overrides) -> AxialModule:
     the ideal mean torque 600 * 16.75 / (2 pi) in*lbf:
 
     >>> from pmcalc import Q_
-    >>> from pmcalc.units import fmt
+    >>> from pmcalc.core.units import fmt
     >>> module = design_module()
     >>> fmt(module.displacement, "in**3/rev")
     '16.75 in**3/rev'

@@ -33,33 +33,25 @@ import math
 from functools import cache
 
 import numpy as np
-import pint
 
+from .core.quantities import arg, result
+from .core.quantities import friction as friction_coefficient
+from .core.units import Q_
 from .equations import numeric
-from .quantities import arg, result
-from .units import Q_, require_range, to_magnitude
 
 __all__ = [
-    "check_wedge", "drive_efficiency", "friction_angle", "friction_coefficient", "harmonic_drive_torque",
-    "normal_force", "piston_reaction",
-    "self_locking", "tangential_force",
+    "check_wedge", "drive_efficiency", "friction_angle", "harmonic_drive_torque", "normal_force", "normal_si",
+    "piston_reaction", "piston_reaction_si", "self_locking", "tangential_force", "tangential_si", "torque_si",
+    "wedged",
 ]
 
 _RIGHT = math.pi / 2
 _DEG = 180 / math.pi
 
 
-def friction_coefficient(friction):
-    """The friction coefficient as floats in [0, 1)."""
-    if isinstance(friction, pint.Quantity):
-        friction = friction.to("dimensionless").magnitude
-    return require_range(np.asarray(friction, dtype=float), "friction", "", 0.0, 1.0, low_inclusive=True)
-
-
 def _pressure_angle(pressure_angle):
     """A pressure angle quantity as radians, |phi| < 90 deg."""
-    phi = to_magnitude(pressure_angle, "pressure_angle", "rad", "deg")
-    return require_range(phi, "pressure_angle", "deg", -_RIGHT, _RIGHT, scale=_DEG)
+    return arg(pressure_angle, "pressure_angle", "phi", low=-_RIGHT, high=_RIGHT)
 
 
 def _flank(F_A):
@@ -73,6 +65,7 @@ def wedged(F_A, phi, mu):
 
 
 def check_wedge(F_A, phi, mu):
+    """Raise ValueError where the contact wedges (:func:`wedged`), naming the angle, force sign and friction."""
     bad = wedged(F_A, phi, mu)
     if np.any(bad):
         i = np.flatnonzero(np.broadcast_to(bad, np.broadcast(F_A, phi, mu).shape).ravel())[0]
@@ -111,6 +104,17 @@ def tangential_si(F_A, phi, mu):
     return _eq14()(F_A=s * F_A, phi=s * phi, mu=mu)
 
 
+def normal_si(F_A, phi, mu):
+    """Eq. (12) on SI floats, mirrored for the return flank (N >= 0 on either flank)."""
+    s = _flank(F_A)
+    return _eq12()(F_A=s * F_A, phi=s * phi, mu=mu)
+
+
+def piston_reaction_si(A_p, p_1, p_2, m_p, zddot):
+    """Eq. (11) on SI floats: F_R = A_p (p_1 - p_2) - m_p zddot (N)."""
+    return numeric(11, "F_R")(A_p=A_p, p_1=p_1, p_2=p_2, m_p=m_p, zddot=zddot)
+
+
 def harmonic_drive_torque(axial_force, pressure_angle, radius, friction):
     r"""Torque on the harmonic drive from the axial force at the ball transfer, eq. (15).
 
@@ -130,7 +134,7 @@ def harmonic_drive_torque(axial_force, pressure_angle, radius, friction):
 
     Returns
     -------
-    Quantity in ft*lbf
+    Quantity in ft*lbf (signed: the rotor torque T_r)
 
     Raises
     ------
@@ -147,7 +151,7 @@ def harmonic_drive_torque(axial_force, pressure_angle, radius, friction):
     and (1 - 0.1)/(1 + 0.1) of it with mu = 0.1:
 
     >>> from pmcalc import Q_
-    >>> from pmcalc.units import fmt
+    >>> from pmcalc.core.units import fmt
     >>> fmt(harmonic_drive_torque(Q_(1000, "lbf"), Q_(45, "deg"), Q_(1, "in"), 0.0), "ft*lbf")
     '83.33 ft·lbf'
     >>> fmt(harmonic_drive_torque(Q_(1000, "lbf"), Q_(45, "deg"), Q_(1, "in"), 0.1), "ft*lbf")
@@ -160,7 +164,7 @@ def harmonic_drive_torque(axial_force, pressure_angle, radius, friction):
     r = arg(radius, "radius", "r")
     mu = friction_coefficient(friction)
     check_wedge(F_A, phi, mu)
-    return result(torque_si(F_A, phi, r, mu), "T")
+    return result(torque_si(F_A, phi, r, mu), "T_r")
 
 
 def tangential_force(axial_force, pressure_angle, friction):
@@ -215,8 +219,7 @@ def normal_force(axial_force, pressure_angle, friction):
     phi = _pressure_angle(pressure_angle)
     mu = friction_coefficient(friction)
     check_wedge(F_A, phi, mu)
-    s = _flank(F_A)
-    return result(_eq12()(F_A=s * F_A, phi=s * phi, mu=mu), "N")
+    return result(normal_si(F_A, phi, mu), "N")
 
 
 def piston_reaction(forward_pressure, back_pressure, piston_area, piston_mass, acceleration):
@@ -254,7 +257,7 @@ def piston_reaction(forward_pressure, back_pressure, piston_area, piston_mass, a
     A_p = arg(piston_area, "piston_area", "A_p")
     m_p = arg(piston_mass, "piston_mass", "m_p")
     zdd = arg(acceleration, "acceleration", "zddot")
-    return result(numeric(11, "F_R")(A_p=A_p, p_1=p_1, p_2=p_2, m_p=m_p, zddot=zdd), "F_R")
+    return result(piston_reaction_si(A_p, p_1, p_2, m_p, zdd), "F_R")
 
 
 def friction_angle(friction):

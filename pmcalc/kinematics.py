@@ -19,55 +19,37 @@ The harmonic law is evaluated from the paper's equations (lambdified eqs. 5, 6,
 conditions (:func:`pmcalc.equations.axial.rise_law`), the return stroke being
 the rise mirrored about the top dwell. Angles are quantities (deg or rad);
 results are in in, in/rad, in/rad**2, in/s, in/s**2 and deg.
+
+The SI core
+-----------
+Members ending in ``_si`` take and return coherent SI floats (m, rad) and are what
+the module and motor models and the benchmarks call: ``stroke_si``, ``radius_si``,
+``displacement_si(theta)``, ``velocity_si``, ``acceleration_si``,
+``pressure_angle_si``, ``stroke_direction`` and ``peak_velocity_si``. The
+word-named methods wrap them with quantities.
 """
 
 from __future__ import annotations
 
 import math
-import numbers
 from functools import cache
 
 import numpy as np
-import pint
 import sympy as sp
 
+from .core.quantities import angle, arg, count, speed
+from .core.symbols import sym
+from .core.units import Q_
 from .equations import numeric
 from .equations.axial import LAWS, law_kinematics, pressure_angle_relation, rise_law
 from .equations.registry import NumericForm
-from .quantities import arg
-from .symbols import sym
-from .units import Q_, require_range, to_magnitude
 
 __all__ = ["CamLaw", "CycloidalCam", "HarmonicCam", "PolynomialCam", "cam"]
 
 
-def angle(theta, name: str = "theta"):
-    """A rotor angle (a quantity in deg or rad) as radians."""
-    return to_magnitude(theta, name, "rad", "deg")
-
-
-def speed(rotary_speed, name: str = "rotary_speed"):
-    """A rotary speed (rpm, rad/s; not Hz) as rad/s, >= 0."""
-    w = to_magnitude(rotary_speed, name, "rad/s", "rpm")
-    return require_range(w, name, "rpm", 0.0, math.inf, low_inclusive=True,
-                         scale=float(Q_(1.0, "rad/s").to("rpm").m))
-
-
-def positive_integer(value, name: str, meaning: str = "") -> int:
-    """``value`` as an int, refusing anything but 1, 2, 3, ... (a float such as 2.0 is accepted)."""
-    if isinstance(value, pint.Quantity):
-        value = value.to("dimensionless").magnitude
-    ok = isinstance(value, numbers.Real) and not isinstance(value, bool)
-    ok = ok and math.isfinite(value) and value == int(value) and value >= 1
-    if not ok:
-        raise ValueError(f"{name} = {value!r} is outside the valid range: a positive integer "
-                         f"(1, 2, 3, ...){meaning}")
-    return int(value)
-
-
 def harmonics_count(harmonics) -> int:
     """The number of harmonics per revolution m as an int (m = pi/beta)."""
-    return positive_integer(harmonics, "harmonics", ", the number of rise-return cycles per revolution")
+    return count(harmonics, "harmonics", ", the number of rise-return cycles per revolution")
 
 
 class CamLaw:
@@ -84,96 +66,109 @@ class CamLaw:
     title = ""
 
     def __init__(self, stroke, radius, harmonics):
-        self._S = float(arg(stroke, "stroke", "S"))
-        self._r = float(arg(radius, "radius", "r"))
-        self._m = harmonics_count(harmonics)
+        self.stroke_si = float(arg(stroke, "stroke", "S"))
+        self.radius_si = float(arg(radius, "radius", "r"))
+        self.harmonics = harmonics_count(harmonics)
 
     def __repr__(self):
         return (f"{type(self).__name__}(stroke={self.stroke:~.4g}, radius={self.radius:~.4g}, "
-                f"harmonics={self._m})")
+                f"harmonics={self.harmonics})")
 
     # -- parameters ---------------------------------------------------------------------------
     @property
     def stroke(self):
-        return Q_(self._S, "m").to("in")
+        """S (in)."""
+        return Q_(self.stroke_si, "m").to("in")
 
     @property
     def radius(self):
-        return Q_(self._r, "m").to("in")
-
-    @property
-    def harmonics(self) -> int:
-        return self._m
+        """r, the radius of the ball contact on the cam (in)."""
+        return Q_(self.radius_si, "m").to("in")
 
     @property
     def rise_angle(self):
         """beta = pi/m: the rotor angle of one stroke (deg)."""
-        return Q_(math.pi / self._m, "rad").to("deg")
+        return Q_(math.pi / self.harmonics, "rad").to("deg")
 
     @property
     def stroke_to_radius(self) -> float:
-        return self._S / self._r
+        """S / r."""
+        return self.stroke_si / self.radius_si
 
     # -- SI float core (the module and motor models call these) ------------------------------
-    def _z(self, th):
+    def displacement_si(self, th):
+        """z (m) at rotor angles ``th`` (rad); eq. (5) for the harmonic law."""
         raise NotImplementedError
 
-    def _v(self, th):
+    def velocity_si(self, th):
+        """dz/dtheta (m/rad); eq. (6) for the harmonic law."""
         raise NotImplementedError
 
-    def _a(self, th):
+    def acceleration_si(self, th):
+        """d2z/dtheta2 (m/rad**2); eq. (7) for the harmonic law."""
         raise NotImplementedError
 
-    def _phi(self, th):
-        return _phi_form()(v=self._v(th), r=self._r)
+    def pressure_angle_si(self, th):
+        """phi = atan(v / r) (rad), eqs. (8)-(9)."""
+        return _phi_form()(v=self.velocity_si(th), r=self.radius_si)
 
-    def _stroke_sign(self, th):
+    def stroke_direction(self, th):
         """+1 on the rise [0, beta), -1 on the return [beta, 2 beta) of each period.
 
         The valves switch at the dwells; deciding by the angle, not by the sign of v
         (which is 0 or a rounding error there), gives the dwell to the stroke it starts.
         """
-        beta = math.pi / self._m
+        beta = math.pi / self.harmonics
         return np.where(np.mod(np.asarray(th, dtype=float), 2 * beta) < beta, 1.0, -1.0)
 
-    def _v_peak(self) -> float:
-        """The largest |dz/dtheta|, at mid-stroke (theta = beta/2) for the symmetric laws."""
-        return float(abs(self._v(math.pi / (2 * self._m))))
+    def peak_velocity_si(self) -> float:
+        """The largest |dz/dtheta| (m/rad), at mid-stroke (theta = beta/2) for the symmetric laws."""
+        return float(abs(self.velocity_si(math.pi / (2 * self.harmonics))))
+
+    def peak_acceleration_si(self, points: int = 14401) -> float:
+        """The largest |d2z/dtheta2| (m/rad**2) over a revolution (on a grid of ``points``, dwells on it)."""
+        th = np.linspace(0.0, 2 * math.pi, points)
+        return float(np.abs(self.acceleration_si(th)).max())
 
     # -- public: quantities in, quantities out ---------------------------------------------------
     def displacement(self, theta):
         """Piston displacement z from the bottom dwell (in); eq. (5) for the harmonic law."""
-        return Q_(self._z(angle(theta)), "m").to("in")
+        return Q_(self.displacement_si(angle(theta)), "m").to("in")
 
     def velocity(self, theta):
         """dz/dtheta (in/rad); eq. (6) for the harmonic law."""
-        return Q_(self._v(angle(theta)), "m/rad").to("in/rad")
+        return Q_(self.velocity_si(angle(theta)), "m/rad").to("in/rad")
 
     def acceleration(self, theta):
         """d2z/dtheta2 (in/rad**2); eq. (7) for the harmonic law."""
-        return Q_(self._a(angle(theta)), "m/rad**2").to("in/rad**2")
+        return Q_(self.acceleration_si(angle(theta)), "m/rad**2").to("in/rad**2")
 
     def pressure_angle(self, theta):
         """phi = atan(v / r) (deg), positive on the rise and negative on the return; eq. (9)."""
-        return Q_(self._phi(angle(theta)), "rad").to("deg")
+        return Q_(self.pressure_angle_si(angle(theta)), "rad").to("deg")
 
     def velocity_in_time(self, theta, rotary_speed):
         """dz/dt = v omega at a constant rotary speed (in/s)."""
-        return Q_(self._v(angle(theta)) * speed(rotary_speed), "m/s").to("in/s")
+        return Q_(self.velocity_si(angle(theta)) * speed(rotary_speed), "m/s").to("in/s")
 
     def acceleration_in_time(self, theta, rotary_speed):
         """d2z/dt2 = a omega^2 at a constant rotary speed (in/s**2), the z-double-dot of eq. (10)."""
-        return Q_(self._a(angle(theta)) * speed(rotary_speed) ** 2, "m/s**2").to("in/s**2")
+        return Q_(self.acceleration_si(angle(theta)) * speed(rotary_speed) ** 2, "m/s**2").to("in/s**2")
 
     @property
     def peak_velocity(self):
         """The largest |dz/dtheta| (in/rad)."""
-        return Q_(self._v_peak(), "m/rad").to("in/rad")
+        return Q_(self.peak_velocity_si(), "m/rad").to("in/rad")
+
+    @property
+    def peak_acceleration(self):
+        """The largest |d2z/dtheta2| (in/rad**2)."""
+        return Q_(self.peak_acceleration_si(), "m/rad**2").to("in/rad**2")
 
     @property
     def max_pressure_angle(self):
         """The largest pressure angle, atan(peak velocity / r) (deg)."""
-        return Q_(math.atan(self._v_peak() / self._r), "rad").to("deg")
+        return Q_(math.atan(self.peak_velocity_si() / self.radius_si), "rad").to("deg")
 
 
 class HarmonicCam(CamLaw):
@@ -193,19 +188,19 @@ class HarmonicCam(CamLaw):
     title = "harmonic (eq. 5)"
 
     def _args(self, th):
-        return dict(S=self._S, m=self._m, theta=th)
+        return dict(S=self.stroke_si, m=self.harmonics, theta=th)
 
-    def _z(self, th):
+    def displacement_si(self, th):
         return numeric(5, "z")(**self._args(th))
 
-    def _v(self, th):
+    def velocity_si(self, th):
         return numeric(6, "v")(**self._args(th))
 
-    def _a(self, th):
+    def acceleration_si(self, th):
         return numeric(7, "a")(**self._args(th))
 
-    def _phi(self, th):
-        return numeric(9, "phi")(r=self._r, **self._args(th))
+    def pressure_angle_si(self, th):
+        return numeric(9, "phi")(r=self.radius_si, **self._args(th))
 
 
 class _RiseReturnCam(CamLaw):
@@ -213,7 +208,7 @@ class _RiseReturnCam(CamLaw):
 
     def _fold(self, th):
         th = np.asarray(th, dtype=float)
-        beta = math.pi / self._m
+        beta = math.pi / self.harmonics
         psi = np.mod(th, 2 * beta)
         rising = psi <= beta
         # On the return, z(theta) = z_rise(2 beta - psi): v changes sign, z and a do not.
@@ -222,18 +217,18 @@ class _RiseReturnCam(CamLaw):
     def _eval(self, which: int, th):
         folded, sign = self._fold(th)
         f = _law_numeric(self.law)[which]
-        out = f(self._S, self._m, folded)
+        out = f(self.stroke_si, self.harmonics, folded)
         out = np.broadcast_to(out, np.shape(folded)).astype(float)
         result = sign * out if which == 1 else out
         return result.item() if result.ndim == 0 else result
 
-    def _z(self, th):
+    def displacement_si(self, th):
         return self._eval(0, th)
 
-    def _v(self, th):
+    def velocity_si(self, th):
         return self._eval(1, th)
 
-    def _a(self, th):
+    def acceleration_si(self, th):
         return self._eval(2, th)
 
 

@@ -28,33 +28,18 @@ from functools import cache
 
 import numpy as np
 import pint
-import sympy as sp
 
-from .data import DataError, load_parameters, load_pdm_survey
-from .equations import get
+from .core.data import DataError, load_parameters, load_pdm_survey
+from .core.quantities import arg, result
+from .core.units import Q_, sigfig
+from .equations import numeric
+from .equations.pdm import relations
 from .equations.registry import NumericForm
-from .quantities import result
-from .symbols import sym
-from .units import Q_, require_range, sigfig, to_magnitude
 
 __all__ = ["PDM", "RELATIONS", "load", "motors"]
 
 
-def _relations() -> dict[str, sp.Eq]:
-    T, dp, D, eta_m, C_s = sym("T"), sym("Delta_p_m"), sym("D_m"), sym("eta_m"), sym("C_s")
-    Q, Q_s, N_m, P_m, P_h, eta = sym("Q"), sym("Q_s"), sym("N_m"), sym("P_m"), sym("P_h"), sym("eta")
-    torque = sp.Eq(T, eta_m * D * dp / (2 * sp.pi))
-    slip = sp.Eq(Q_s, C_s * dp)
-    speed = sp.Eq(N_m, (Q - slip.rhs) / D)
-    power = get(4).coherent  # P_m = 2 pi T N_m
-    hydraulic = sp.Eq(P_h, Q * dp)
-    output = sp.Eq(P_m, power.rhs.subs({T: torque.rhs, N_m: speed.rhs}))
-    efficiency = sp.Eq(eta, sp.simplify(output.rhs / hydraulic.rhs))
-    return {"torque": torque, "slip": slip, "speed": speed, "output power": output,
-            "hydraulic power": hydraulic, "efficiency": efficiency}
-
-
-RELATIONS = _relations()
+RELATIONS = relations()
 
 
 @cache
@@ -91,36 +76,56 @@ class PDM:
             raise DataError(f"motor {self.name}: slip at stall ({sigfig(slip_at_stall)} gpm) is not "
                             f"below the minimum flow ({sigfig(q_min)} gpm): the motor would not turn")
 
-    # -- argument checks ------------------------------------------------------------------
-    def _dp(self, differential_pressure, extrapolate: bool):
-        x = to_magnitude(differential_pressure, "differential_pressure", "Pa", "psi")
-        stall = self.stall_differential_pressure.to("Pa").m
-        high = np.inf if extrapolate else stall
-        return require_range(x, "differential_pressure", "psi", 0.0, high, low_inclusive=True,
-                             high_inclusive=True, scale=Q_(1, "Pa").to("psi").m)
-
-    def _q(self, flow_rate, extrapolate: bool):
-        x = to_magnitude(flow_rate, "flow_rate", "m**3/s", "gpm")
-        lo, hi = (0.0, np.inf) if extrapolate else (self.flow_min.to("m**3/s").m, self.flow_max.to("m**3/s").m)
-        return require_range(x, "flow_rate", "gpm", lo, hi, low_inclusive=not extrapolate,
-                             high_inclusive=True, scale=Q_(1, "m**3/s").to("gpm").m)
-
-    def _params(self):
+    # -- SI core -----------------------------------------------------------------------------
+    @property
+    def parameters_si(self) -> dict:
+        """D_m (m**3/rev), eta_m and C_s (m**3/(s Pa)): the model's parameters as SI floats."""
         return {"D_m": self.displacement.to("m**3/rev").m, "eta_m": self.mechanical_efficiency,
                 "C_s": self.slip_coefficient.to("m**3/(s*Pa)").m}
+
+    def torque_si(self, dp):
+        """T = eta_m D_m dp / (2 pi) (N m) at dp (Pa)."""
+        p = self.parameters_si
+        return _form("torque", "T")(D_m=p["D_m"], eta_m=p["eta_m"], Delta_p_m=dp)
+
+    def speed_si(self, q, dp):
+        """N_m = (Q - C_s dp) / D_m (rev/s) at Q (m**3/s), dp (Pa)."""
+        p = self.parameters_si
+        return _form("speed", "N_m")(Q=q, C_s=p["C_s"], D_m=p["D_m"], Delta_p_m=dp)
+
+    def output_power_si(self, q, dp):
+        """P_m = 2 pi T N_m (W), eq. (4)."""
+        return numeric(4, "P_m")(T=self.torque_si(dp), N_m=self.speed_si(q, dp))
+
+    def hydraulic_power_si(self, q, dp):
+        """P_h = Q dp (W)."""
+        return _form("hydraulic power", "P_h")(Q=q, Delta_p_m=dp)
+
+    def efficiency_si(self, q, dp):
+        """eta = eta_m (1 - C_s dp / Q)."""
+        p = self.parameters_si
+        return _form("efficiency", "eta")(Q=q, C_s=p["C_s"], eta_m=p["eta_m"], Delta_p_m=dp)
+
+    # -- argument checks ------------------------------------------------------------------
+    def _dp(self, differential_pressure, extrapolate: bool):
+        # The symbol's range (>= 0), narrowed to the motor's rating unless asked to extrapolate.
+        stall = np.inf if extrapolate else self.stall_differential_pressure.to("Pa").m
+        return arg(differential_pressure, "differential_pressure", "Delta_p_m", high=stall, high_inclusive=True)
+
+    def _q(self, flow_rate, extrapolate: bool):
+        if extrapolate:
+            return arg(flow_rate, "flow_rate", "Q", low=0.0)
+        return arg(flow_rate, "flow_rate", "Q", low=self.flow_min.to("m**3/s").m, low_inclusive=True,
+                   high=self.flow_max.to("m**3/s").m, high_inclusive=True)
 
     # -- the model --------------------------------------------------------------------------
     def torque(self, differential_pressure, *, extrapolate: bool = False):
         """Output torque at a differential pressure (ft*lbf); linear in dp through the origin."""
-        dp = self._dp(differential_pressure, extrapolate)
-        p = self._params()
-        return result(_form("torque", "T")(D_m=p["D_m"], eta_m=p["eta_m"], Delta_p_m=dp), "T")
+        return result(self.torque_si(self._dp(differential_pressure, extrapolate)), "T")
 
     def speed(self, flow_rate, differential_pressure, *, extrapolate: bool = False):
         """Output speed (rpm): the flow less the slip at this dp, over the displacement."""
-        q, dp = self._q(flow_rate, extrapolate), self._dp(differential_pressure, extrapolate)
-        p = self._params()
-        n = _form("speed", "N_m")(Q=q, C_s=p["C_s"], D_m=p["D_m"], Delta_p_m=dp)
+        n = self.speed_si(self._q(flow_rate, extrapolate), self._dp(differential_pressure, extrapolate))
         if np.any(np.asarray(n) <= 0):
             raise ValueError(f"motor {self.name}: the slip at this differential pressure takes all the flow "
                              f"(flow_rate too low for differential_pressure): the rotor would not turn")
@@ -130,20 +135,17 @@ class PDM:
         """Shaft power (hp), eq. (4) with this motor's torque and speed."""
         t = self.torque(differential_pressure, extrapolate=extrapolate)
         n = self.speed(flow_rate, differential_pressure, extrapolate=extrapolate)
-        f = _form_eq4()
-        return result(f(T=t.to("N*m").m, N_m=n.to("rev/s").m), "P_m")
+        return result(numeric(4, "P_m")(T=t.to("N*m").m, N_m=n.to("rev/s").m), "P_m")
 
     def hydraulic_power(self, flow_rate, differential_pressure, *, extrapolate: bool = False):
         """Hydraulic power delivered to the motor, Q dp (hp)."""
         q, dp = self._q(flow_rate, extrapolate), self._dp(differential_pressure, extrapolate)
-        return result(_form("hydraulic power", "P_h")(Q=q, Delta_p_m=dp), "P_h")
+        return result(self.hydraulic_power_si(q, dp), "P_h")
 
     def efficiency(self, flow_rate, differential_pressure, *, extrapolate: bool = False):
         """Overall efficiency P_m / P_h = eta_m (1 - C_s dp / Q) (derived by sympy)."""
         q, dp = self._q(flow_rate, extrapolate), self._dp(differential_pressure, extrapolate)
-        p = self._params()
-        eta = _form("efficiency", "eta")(Q=q, C_s=p["C_s"], eta_m=p["eta_m"], Delta_p_m=dp)
-        eta = np.asarray(eta, dtype=float)
+        eta = np.asarray(self.efficiency_si(q, dp), dtype=float)
         return eta.item() if eta.ndim == 0 else eta
 
     @property
@@ -158,11 +160,6 @@ class PDM:
     @property
     def operating_torque(self) -> pint.Quantity:
         return self.torque(self.operating_differential_pressure)
-
-
-@cache
-def _form_eq4() -> NumericForm:
-    return NumericForm(4, "P_m")
 
 
 # -- loading and calibration -------------------------------------------------------------

@@ -16,8 +16,8 @@ import numpy as np
 import pandas as pd
 
 from . import requirements as req
+from .core.units import Q_, sigfig
 from .pdm import PDM
-from .units import Q_, sigfig
 
 
 @dataclass(frozen=True)
@@ -84,33 +84,3 @@ def largest_bit(motor: PDM, ucs, depth_of_cut, *, limit=None, factor=1.0):
     # Torque grows with d^2 (eq. 2): scale a 1 in bit's requirement.
     t1 = req.bit_torque(Q_(1.0, "in"), ucs, depth_of_cut, factor=factor)
     return Q_(float(np.sqrt((t / t1).to("dimensionless").m)), "in")
-
-
-def overlay(axes, motor: PDM, *, color="tab:blue"):
-    """The motor's envelope on the four nomograph panels (pmcalc.nomograph.draw's axes).
-
-    (b) ROP lines at the motor's speed range (max flow at no load, min flow at the
-    operating line); (c) its operating and stall torques; (d) its (torque, power)
-    envelope between the minimum and maximum flow, from zero to stall.
-    """
-    ax_a, ax_b, ax_c, ax_d = np.asarray(axes).ravel()
-    arts = []
-    n_fast = motor.speed(motor.flow_max, Q_(0.0, "psi"))
-    n_slow = motor.speed(motor.flow_min, motor.operating_differential_pressure)
-    x_max = ax_b.get_xlim()[1]
-    doc = Q_(np.linspace(1e-4, x_max, 20), "in/rev")
-    for n, ls in ((n_fast, "-"), (n_slow, "--")):
-        rop = req.rate_of_penetration(doc, n).to("ft/hr").m
-        arts += ax_b.plot(doc.m, rop, color=color, ls=ls, lw=2.2, alpha=0.7,
-                          label=f"{motor.name}: {sigfig(n.to('rpm').m, 3)} rpm")
-    for t, ls, what in ((motor.operating_torque, "--", "operating"), (motor.stall_torque, ":", "stall")):
-        arts.append(ax_c.axhline(t.to("ft*lbf").m, color=color, ls=ls, lw=2,
-                                 label=f"{motor.name} {what}: {sigfig(t.to('ft*lbf').m, 3)} ft·lbf"))
-    dp = Q_(np.linspace(0, motor.stall_differential_pressure.to("psi").m, 40), "psi")
-    t = motor.torque(dp).to("ft*lbf").m
-    p_lo = motor.output_power(motor.flow_min, dp).to("hp").m
-    p_hi = motor.output_power(motor.flow_max, dp).to("hp").m
-    arts.append(ax_d.fill_between(t, p_lo, p_hi, color=color, alpha=0.3, label=f"{motor.name} envelope"))
-    for ax in (ax_b, ax_c, ax_d):
-        ax.legend(fontsize=7)
-    return arts

@@ -4,6 +4,12 @@ Quantities in, quantities out (oilfield units). Each function converts its
 arguments once to coherent SI floats, evaluates the equation lambdified from
 sympy (:func:`pmcalc.equations.numeric`), and converts back. Arrays broadcast.
 
+The SI core: each function has a twin ending in ``_si`` that takes and returns
+coherent SI floats or arrays (m, Pa, m/rev, rev/s, N m, W) without unit handling,
+for other models and benchmarks: :func:`bit_torque_si`, :func:`rock_bit_parameter_si`,
+:func:`torque_from_parameter_si`, :func:`depth_of_cut_si`,
+:func:`rate_of_penetration_si`, :func:`motor_power_si`, :func:`specific_energy_si`.
+
 References: Raymond, Part I, sec. 2; Teale (1965); Detournay and Defourny (1992).
 """
 
@@ -16,17 +22,19 @@ import numpy as np
 import pint
 import sympy as sp
 
+from .core.quantities import arg, result
+from .core.symbols import info
+from .core.units import require_range
 from .equations import numeric
 from .equations.registry import NumericForm
 from .equations.requirements import rock_bit_parameter as _rbp_expr
 from .equations.requirements import torque_from_parameter as _torque_from_k_eq
-from .quantities import arg, result
-from .symbols import info
-from .units import require_range
 
 __all__ = [
-    "Requirement", "bit_torque", "depth_of_cut", "motor_power", "rate_of_penetration",
-    "requirement", "rock_bit_parameter", "specific_energy", "torque_from_parameter",
+    "Requirement", "bit_torque", "bit_torque_si", "depth_of_cut", "depth_of_cut_si", "motor_power",
+    "motor_power_si", "rate_of_penetration", "rate_of_penetration_si", "requirement", "rock_bit_parameter",
+    "rock_bit_parameter_si", "specific_energy", "specific_energy_si", "torque_from_parameter",
+    "torque_from_parameter_si",
 ]
 
 
@@ -37,6 +45,41 @@ def _factor(factor) -> float:
     x = require_range(np.asarray(factor, dtype=float), "factor", "", meta.low, meta.high,
                       meta.low_inclusive, meta.high_inclusive)
     return x
+
+
+def bit_torque_si(d_b, epsilon, delta, factor=1.0):
+    """Eq. (2) on SI floats: T = k_r d_b^2 epsilon delta / 8 (N m; delta in m/rev)."""
+    return factor * numeric(2, "T")(d_b=d_b, epsilon=epsilon, delta=delta)
+
+
+def rock_bit_parameter_si(d_b, epsilon):
+    """K_rb = d_b^2 epsilon / 8 on SI floats (N m per m/rev)."""
+    return _rbp_numeric()(d_b=d_b, epsilon=epsilon)
+
+
+def torque_from_parameter_si(K_rb, delta, factor=1.0):
+    """T = k_r K_rb delta on SI floats (N m)."""
+    return factor * _torque_from_k()(K_rb=K_rb, delta=delta)
+
+
+def depth_of_cut_si(ROP, N_m):
+    """Eq. (3) on SI floats: delta = ROP / N_m (m/rev from m/s and rev/s)."""
+    return numeric(3, "delta")(ROP=ROP, N_m=N_m)
+
+
+def rate_of_penetration_si(delta, N_m):
+    """Eq. (3) solved for ROP on SI floats (m/s from m/rev and rev/s)."""
+    return numeric(3, "ROP")(delta=delta, N_m=N_m)
+
+
+def motor_power_si(T, N_m):
+    """Eq. (4) on SI floats: P_m = 2 pi T N_m (W from N m and rev/s)."""
+    return numeric(4, "P_m")(T=T, N_m=N_m)
+
+
+def specific_energy_si(T, d_b, delta):
+    """Eq. (1) on SI floats: E_s = 8 T / (d_b^2 delta) (Pa)."""
+    return numeric(1, "E_s")(T=T, d_b=d_b, delta=delta)
 
 
 def bit_torque(bit_diameter, ucs, depth_of_cut, *, factor=1.0):
@@ -69,14 +112,14 @@ def bit_torque(bit_diameter, ucs, depth_of_cut, *, factor=1.0):
     An 8 in bit in 44 ksi rock at 0.1 in/rev: 8^2 * 44000 / 8 * 0.1 = 35200 in*lbf.
 
     >>> from pmcalc import Q_
-    >>> from pmcalc.units import fmt
+    >>> from pmcalc.core.units import fmt
     >>> fmt(bit_torque(Q_(8, "in"), Q_(44, "ksi"), Q_(0.1, "in/rev")), "in*lbf")
     '35200 in*lbf'
     """
     d = arg(bit_diameter, "bit_diameter", "d_b")
     eps = arg(ucs, "ucs", "epsilon")
     delta = arg(depth_of_cut, "depth_of_cut", "delta")
-    return result(_factor(factor) * numeric(2, "T")(d_b=d, epsilon=eps, delta=delta), "T")
+    return result(bit_torque_si(d, eps, delta, _factor(factor)), "T")
 
 
 def rock_bit_parameter(bit_diameter, ucs):
@@ -102,13 +145,13 @@ def rock_bit_parameter(bit_diameter, ucs):
     Examples
     --------
     >>> from pmcalc import Q_
-    >>> from pmcalc.units import fmt
+    >>> from pmcalc.core.units import fmt
     >>> fmt(rock_bit_parameter(Q_(8, "in"), Q_(44, "ksi")), "ft*lbf/(in/rev)")
     '29330 ft·lbf per in/rev'
     """
     d = arg(bit_diameter, "bit_diameter", "d_b")
     eps = arg(ucs, "ucs", "epsilon")
-    return result(_rbp_numeric()(d_b=d, epsilon=eps), "K_rb")
+    return result(rock_bit_parameter_si(d, eps), "K_rb")
 
 
 @cache
@@ -148,13 +191,13 @@ def torque_from_parameter(rock_bit_parameter, depth_of_cut, *, factor=1.0):
     Examples
     --------
     >>> from pmcalc import Q_
-    >>> from pmcalc.units import fmt
+    >>> from pmcalc.core.units import fmt
     >>> fmt(torque_from_parameter(Q_(10000, "ft*lbf/(in/rev)"), Q_(0.05, "in/rev")), "ft*lbf")
     '500 ft·lbf'
     """
     k = arg(rock_bit_parameter, "rock_bit_parameter", "K_rb")
     delta = arg(depth_of_cut, "depth_of_cut", "delta")
-    return result(_factor(factor) * _torque_from_k()(K_rb=k, delta=delta), "T")
+    return result(torque_from_parameter_si(k, delta, _factor(factor)), "T")
 
 
 def depth_of_cut(rate_of_penetration, rotary_speed):
@@ -188,7 +231,7 @@ def depth_of_cut(rate_of_penetration, rotary_speed):
     """
     rop = arg(rate_of_penetration, "rate_of_penetration", "ROP")
     n = arg(rotary_speed, "rotary_speed", "N_m")
-    return result(numeric(3, "delta")(ROP=rop, N_m=n), "delta")
+    return result(depth_of_cut_si(rop, n), "delta")
 
 
 def rate_of_penetration(depth_of_cut, rotary_speed):
@@ -217,7 +260,7 @@ def rate_of_penetration(depth_of_cut, rotary_speed):
     """
     delta = arg(depth_of_cut, "depth_of_cut", "delta")
     n = arg(rotary_speed, "rotary_speed", "N_m")
-    return result(numeric(3, "ROP")(delta=delta, N_m=n), "ROP")
+    return result(rate_of_penetration_si(delta, n), "ROP")
 
 
 def motor_power(torque, rotary_speed):
@@ -250,7 +293,7 @@ def motor_power(torque, rotary_speed):
     """
     t = arg(torque, "torque", "T")
     n = arg(rotary_speed, "rotary_speed", "N_m")
-    return result(numeric(4, "P_m")(T=t, N_m=n), "P_m")
+    return result(motor_power_si(t, n), "P_m")
 
 
 def specific_energy(torque, bit_diameter, depth_of_cut):
@@ -283,7 +326,7 @@ def specific_energy(torque, bit_diameter, depth_of_cut):
     t = arg(torque, "torque", "T")
     d = arg(bit_diameter, "bit_diameter", "d_b")
     delta = arg(depth_of_cut, "depth_of_cut", "delta")
-    return result(numeric(1, "E_s")(T=t, d_b=d, delta=delta), "E_s")
+    return result(specific_energy_si(t, d, delta), "E_s")
 
 
 @dataclass(frozen=True)

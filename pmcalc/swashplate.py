@@ -19,30 +19,17 @@ from dataclasses import dataclass
 
 import numpy as np
 import pint
-import sympy as sp
 
 from . import forces
 from .axial_module import GRID, TorqueStats, design
-from .equations import get
-from .kinematics import HarmonicCam, angle, positive_integer
-from .quantities import arg
-from .symbols import sym
-from .units import Q_, require_range
+from .core.quantities import angle, arg, count, result
+from .core.units import Q_
+from .equations import relation
+from .equations.axial import mean_torque_relation
+from .equations.swashplate import displacement_relation, piston_torque_relation, stroke_relation
+from .kinematics import HarmonicCam
 
-__all__ = ["SwashPlateMotor", "design_motor", "piston_torque_relation", "ripple_closed_form"]
-
-
-def piston_torque_relation() -> sp.Eq:
-    """T_i = F_A R_s tan(alpha_b) sin(theta): the torque of one pressurised piston, by sympy.
-
-    Eq. (9) with m = 1, S = 2 R_s tan(alpha_b) and r = R_s gives tan(phi); eq. (15)
-    with mu = 0 gives the torque.
-    """
-    R_s, alpha_b, phi, mu = sym("R_s"), sym("alpha_b"), sym("phi"), sym("mu")
-    swash = {sym("m"): 1, sym("S"): 2 * R_s * sp.tan(alpha_b), sym("r"): R_s}
-    tan_phi = sp.tan(get(9).coherent.rhs.subs(swash))
-    torque = get(15).coherent.rhs.subs(mu, 0).subs(swash)
-    return sp.Eq(sym("T"), sp.simplify(torque.subs(sp.tan(phi), tan_phi)))
+__all__ = ["SwashPlateMotor", "design_motor", "piston_torque_relation", "ripple_closed_form", "ripple_sweep"]
 
 
 def ripple_closed_form(pistons: int) -> float:
@@ -51,14 +38,17 @@ def ripple_closed_form(pistons: int) -> float:
     >>> round(ripple_closed_form(7), 5), round(ripple_closed_form(8), 5)
     (0.02528, 0.07811)
     """
-    n = positive_integer(pistons, "pistons")
+    n = count(pistons, "pistons")
     k = 2 * n if n % 2 else n  # odd counts ripple at twice the piston count per revolution
     return math.pi / k * math.tan(math.pi / (2 * k))
 
 
 @dataclass(frozen=True)
 class SwashPlateMotor:
-    """A swash-plate (axial piston) motor: n_p pistons of bore d on the pitch radius R_s, swash angle alpha_b.
+    """A swash-plate (axial piston) motor: n_p pistons of bore d_p on the pitch radius R_s, swash angle alpha_b.
+
+    SI core: ``pitch_radius_si``, ``piston_bore_si``, ``swash_angle_si``, ``stroke_si``,
+    ``displacement_si`` (m**3/rev) and :meth:`piston_torque_si`.
 
     Examples
     --------
@@ -74,62 +64,95 @@ class SwashPlateMotor:
     swash_angle: pint.Quantity
 
     def __post_init__(self):
-        object.__setattr__(self, "pistons", positive_integer(self.pistons, "pistons"))
-        alpha = angle(self.swash_angle, "swash_angle")
-        require_range(alpha, "swash_angle", "deg", 0.0, math.pi / 4, scale=180 / math.pi)
-        object.__setattr__(self, "_alpha", float(alpha))
-        object.__setattr__(self, "_R", float(arg(self.pitch_radius, "pitch_radius", "R_s")))
-        object.__setattr__(self, "_d", float(arg(self.piston_bore, "piston_bore", "r")))
-        object.__setattr__(self, "cam", HarmonicCam(Q_(2 * self._R * math.tan(self._alpha), "m"),
-                                                    self.pitch_radius, 1))
+        object.__setattr__(self, "pistons", count(self.pistons, "pistons"))
+        alpha = arg(self.swash_angle, "swash_angle", "alpha_b", high=math.pi / 4)
+        object.__setattr__(self, "swash_angle_si", float(alpha))
+        object.__setattr__(self, "pitch_radius_si", float(arg(self.pitch_radius, "pitch_radius", "R_s")))
+        object.__setattr__(self, "piston_bore_si", float(arg(self.piston_bore, "piston_bore", "d_p")))
+        stroke = float(relation(stroke_relation, "S")(R_s=self.pitch_radius_si, alpha_b=self.swash_angle_si))
+        object.__setattr__(self, "stroke_si", stroke)
+        object.__setattr__(self, "displacement_si", float(relation(displacement_relation, "D_p")(
+            n_p=self.pistons, d_p=self.piston_bore_si, S=stroke)))
+        # To a piston the plate is a one-harmonic barrel cam of this stroke at the pitch radius.
+        object.__setattr__(self, "cam", HarmonicCam(Q_(stroke, "m"), self.pitch_radius, 1))
 
     @property
     def piston_area(self):
-        return Q_(math.pi / 4 * self._d**2, "m**2").to("in**2")
+        """pi d_p^2 / 4 (in**2)."""
+        return Q_(math.pi / 4 * self.piston_bore_si**2, "m**2").to("in**2")
 
     @property
     def stroke(self):
         """S = 2 R_s tan(alpha_b) (in)."""
-        return self.cam.stroke
+        return Q_(self.stroke_si, "m").to("in")
 
     @property
     def displacement(self):
-        """n_p A S per revolution (single-acting pistons), in**3/rev."""
-        d = self.pistons * math.pi / 4 * self._d**2 * self.cam._S
-        return Q_(d, "m**3/rev").to("in**3/rev")
+        """D_p = n_p (pi/4) d_p^2 S per revolution (single-acting pistons), in**3/rev."""
+        return result(self.displacement_si, "D_p")
 
     def ideal_mean_torque(self, differential_pressure):
-        """dp D / (2 pi) (ft*lbf)."""
-        dp = arg(differential_pressure, "differential_pressure", "p_1")
-        return Q_(dp * self.displacement.to("m**3/rev").m / (2 * math.pi), "N*m").to("ft*lbf")
+        """dp D / (2 pi) (ft*lbf), the mean the pistons' torques integrate to (derived by sympy)."""
+        dp = arg(differential_pressure, "differential_pressure", "Delta_p_m")
+        return result(relation(mean_torque_relation, "T_bar")(D_p=self.displacement_si, p_1=dp, p_2=0.0), "T_bar")
 
-    def _piston_si(self, th, dp):
-        """Torque of each piston (rows) at barrel angles th (N m); zero on the exhaust side."""
+    def piston_torque_si(self, th, dp):
+        """Torque of each piston (rows) at barrel angles th (rad), dp (Pa), in N m; zero on the exhaust side."""
         th = np.asarray(th, dtype=float)
         offsets = 2 * math.pi * np.arange(self.pistons) / self.pistons
         each = th[None, ...] + offsets.reshape((-1,) + (1,) * th.ndim)
-        pressurised = self.cam._stroke_sign(each) > 0
-        force = np.where(pressurised, dp * math.pi / 4 * self._d**2, 0.0)
-        return forces.torque_si(force, self.cam._phi(each), self._R, 0.0)
+        pressurised = self.cam.stroke_direction(each) > 0
+        force = np.where(pressurised, dp * math.pi / 4 * self.piston_bore_si**2, 0.0)
+        return forces.torque_si(force, self.cam.pressure_angle_si(each), self.pitch_radius_si, 0.0)
+
+    def torque_si(self, th, dp):
+        """The barrel torque (N m), the sum over the pistons."""
+        return self.piston_torque_si(th, dp).sum(axis=0)
 
     def piston_torque(self, theta, differential_pressure):
         """Each piston's torque at the barrel angles ``theta`` (ft*lbf; rows are pistons)."""
-        dp = arg(differential_pressure, "differential_pressure", "p_1")
-        return Q_(self._piston_si(angle(theta), dp), "N*m").to("ft*lbf")
+        dp = arg(differential_pressure, "differential_pressure", "Delta_p_m")
+        return result(self.piston_torque_si(angle(theta), dp), "T_r")
 
     def torque(self, theta, differential_pressure):
         """The barrel torque, the sum over the pistons on the pressure side (ft*lbf)."""
-        return self.piston_torque(theta, differential_pressure).sum(axis=0)
+        dp = arg(differential_pressure, "differential_pressure", "Delta_p_m")
+        return result(self.torque_si(angle(theta), dp), "T_r")
 
     def stats(self, differential_pressure) -> TorqueStats:
-        """Mean (uniform periodic grid), minimum and maximum torque over a revolution."""
-        t = self.torque(Q_(np.arange(GRID) * 360.0 / GRID, "deg"), differential_pressure)
-        return TorqueStats(mean=t.mean(), minimum=t.min(), maximum=t.max())
+        """Mean (uniform periodic grid: exact for this trigonometric torque), minimum and maximum over a revolution."""
+        dp = arg(differential_pressure, "differential_pressure", "Delta_p_m")
+        return TorqueStats.of(self.torque_si(np.arange(GRID) * 2 * math.pi / GRID, dp))
+
+    def with_pistons(self, pistons: int) -> SwashPlateMotor:
+        """The same plate, radius and bore with another piston count."""
+        return SwashPlateMotor(pistons, self.pitch_radius, self.piston_bore, self.swash_angle)
 
     def scaled(self, factor: float) -> SwashPlateMotor:
         """The same motor with every length times ``factor`` (displacement times factor**3)."""
         return SwashPlateMotor(self.pistons, self.pitch_radius * factor, self.piston_bore * factor,
                                self.swash_angle)
+
+
+@dataclass(frozen=True)
+class RippleSweep:
+    """Torque ripple of a swash-plate motor against its piston count, computed and in closed form."""
+
+    pistons: tuple
+    ripple: tuple
+    closed_form: tuple
+
+    @property
+    def ripples_per_revolution(self) -> tuple:
+        """2 n_p for an odd count, n_p for an even one."""
+        return tuple(2 * n if n % 2 else n for n in self.pistons)
+
+
+def ripple_sweep(motor: SwashPlateMotor, pistons, differential_pressure) -> RippleSweep:
+    """The ripple (max - min)/mean of ``motor`` with each piston count in ``pistons``."""
+    counts = tuple(count(n, "pistons") for n in pistons)
+    ripple = tuple(motor.with_pistons(n).stats(differential_pressure).ripple for n in counts)
+    return RippleSweep(counts, ripple, tuple(ripple_closed_form(n) for n in counts))
 
 
 def design_motor(pistons: int | None = None) -> SwashPlateMotor:

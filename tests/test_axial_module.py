@@ -62,12 +62,12 @@ def test_work_of_the_axial_force_equals_work_of_the_torque(module, law):
     dp, omega = DP.to("Pa").m, Q_(1500, "rpm").to("rad/s").m
     beta = math.pi / 3
     pts = [beta / 2, beta, 1.5 * beta]
-    work_torque = integrate.quad(lambda t: float(m._torque_si(t, dp, omega)), 0, 2 * beta, points=pts)[0]
-    work_force = integrate.quad(lambda t: float(m._force_si(t, dp, omega) * m.cam._v(t)), 0, 2 * beta,
+    work_torque = integrate.quad(lambda t: float(m.torque_si(t, dp, omega)), 0, 2 * beta, points=pts)[0]
+    work_force = integrate.quad(lambda t: float(m.axial_force_si(t, dp, omega) * m.cam.velocity_si(t)), 0, 2 * beta,
                                 points=pts)[0]
     assert work_torque == pytest.approx(work_force, rel=1e-10)
     # And per stroke the pressure does dp A_p S.
-    assert work_force == pytest.approx(2 * dp * m._A * m.cam._S, rel=1e-9)
+    assert work_force == pytest.approx(2 * dp * m.piston_area_si * m.cam.stroke_si, rel=1e-9)
 
 
 def test_friction_takes_work_and_never_gives_it(module):

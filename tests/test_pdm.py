@@ -7,7 +7,7 @@ from hypothesis import strategies as st
 
 from pmcalc import Q_, pdm
 from pmcalc import requirements as req
-from pmcalc.data import DataError, data_dir, load_pdm_survey, requirements_design, rocks
+from pmcalc.core.data import DataError, data_dir, load_pdm_survey, requirements_design, rocks
 from pmcalc.pdm_capability import capability, capability_table, largest_bit
 
 MOTOR = pdm.load("288-56-3")

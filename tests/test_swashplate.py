@@ -7,8 +7,8 @@ import pytest
 import sympy as sp
 
 from pmcalc import Q_
+from pmcalc.core.symbols import sym
 from pmcalc.swashplate import SwashPlateMotor, design_motor, piston_torque_relation, ripple_closed_form
-from pmcalc.symbols import sym
 
 DP = Q_(3000, "psi")
 

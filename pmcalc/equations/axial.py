@@ -21,7 +21,7 @@ from functools import cache
 
 import sympy as sp
 
-from ..symbols import sym
+from ..core.symbols import sym
 from .registry import PaperEquation, Step, get, register
 
 KINEMATICS = "4.2 Kinematic Response"
@@ -333,3 +333,13 @@ def ideal_mean_torque() -> tuple[sp.Eq, sp.Eq, tuple[Step, ...]]:
         Step("in terms of the displacement", in_d),
     )
     return displacement, in_d, steps
+
+
+def displacement_relation() -> sp.Eq:
+    """D_p = 2 m A_p S: the ideal displacement per revolution of a double-acting module."""
+    return ideal_mean_torque()[0]
+
+
+def mean_torque_relation() -> sp.Eq:
+    """T_bar = (p_1 - p_2) D_p / (2 pi): the ideal mean torque, the work of a revolution over 2 pi."""
+    return ideal_mean_torque()[1]

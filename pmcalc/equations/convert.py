@@ -15,8 +15,8 @@ from fractions import Fraction
 
 import sympy as sp
 
-from ..symbols import info
-from ..units import Q_
+from ..core.symbols import info
+from ..core.units import Q_
 
 
 def scale(unit: str, si_unit: str) -> float:

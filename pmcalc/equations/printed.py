@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..symbols import sym
+from ..core.symbols import sym
 
 
 def printed(number: int) -> sp.Eq:

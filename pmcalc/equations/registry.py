@@ -16,7 +16,7 @@ from functools import cache
 
 import sympy as sp
 
-from ..symbols import info, latex
+from ..core.symbols import info, latex
 
 
 @dataclass(frozen=True)
@@ -48,7 +48,7 @@ class PaperEquation:
 
 
 def _units_note(units: dict) -> str:
-    from ..units import label
+    from ..core.units import label
 
     parts = [f"{info(s).latex}: \\text{{{label(u)}}}" for s, u in units.items()]
     return ",\\ ".join(parts)
@@ -124,3 +124,10 @@ class NumericForm:
 def numeric(number: int, target: str) -> NumericForm:
     """The cached numeric form of equation ``number`` solved for ``target``."""
     return NumericForm(number, target)
+
+
+@cache
+def relation(builder: Callable[[], sp.Eq], target: str) -> NumericForm:
+    """The cached numeric form of the relation ``builder()`` (a function returning a sympy ``Eq``)
+    solved for ``target``: the unnumbered relations the models use, built once."""
+    return NumericForm(builder(), target)

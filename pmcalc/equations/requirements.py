@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..symbols import sym
+from ..core.symbols import sym
 from .convert import in_units
 from .registry import PaperEquation, Step, get, register
 

@@ -17,10 +17,10 @@ import matplotlib.pyplot as plt
 import numpy as np
 from IPython.display import display
 
-from . import forces
-from .axial_module import AxialModule, Motor, StartUp, TorqueStats, design
-from .kinematics import LAWS, cam, law_title
-from .units import Q_, sigfig
+from ... import forces
+from ...axial_module import AxialModule, Motor, StartUp, TorqueStats, design
+from ...core.units import Q_, sigfig
+from ...kinematics import LAWS, cam, law_title
 
 
 @dataclass(frozen=True)

@@ -3,8 +3,8 @@
 import pytest
 
 from pmcalc import ureg
-from pmcalc.symbols import SYMBOLS, info, nomenclature_markdown, sym
-from pmcalc.units import angle_exponent
+from pmcalc.core.symbols import SYMBOLS, info, nomenclature_markdown, sym
+from pmcalc.core.units import angle_exponent
 
 
 @pytest.mark.parametrize("key", sorted(SYMBOLS))

@@ -3,7 +3,7 @@
 pmcalc uses pint's *application* registry, so quantities made by a user's own
 ``pint.Quantity`` and by ``pmcalc.Q_`` mix freely. Public functions take
 quantities, convert them once to coherent SI floats (the unit each symbol
-declares in :mod:`pmcalc.symbols`), compute on plain numpy, and hand back
+declares in :mod:`pmcalc.core.symbols`), compute on plain numpy, and hand back
 quantities in oilfield units.
 
 The revolution trap
@@ -53,8 +53,7 @@ def angle_exponent(unit) -> int:
     >>> angle_exponent("in/rev"), angle_exponent("rpm"), angle_exponent("Hz")
     (-1, 1, 0)
     """
-    _, root = ureg.get_root_units(unit)
-    return int(dict(root._units).get("radian", 0))
+    return int(dict(Q_(1.0, unit).to_root_units().unit_items()).get("radian", 0))
 
 
 def label(unit: str) -> str:
@@ -88,12 +87,13 @@ def sigfig(x: float, sig: int = 4) -> str:
     return f"{rounded:.{digits}f}".rstrip("0").rstrip(".")
 
 
-def to_magnitude(value, name: str, si_unit: str, display_unit: str):
+def to_magnitude(value, name: str, si_unit: str, display_unit: str, meaning: str = ""):
     """Convert a public argument to a float (or float array) in ``si_unit``.
 
     Refuses a bare number (with the unit to attach), a wrong dimension (pint's
-    DimensionalityError) and an angle-less unit where the symbol is per
-    revolution (the revolution trap). Range checks are :func:`require_range`'s.
+    DimensionalityError, naming the parameter and the unit expected) and an
+    angle-less unit where the symbol is per revolution (the revolution trap).
+    Range checks are :func:`require_range`'s.
     """
     if not isinstance(value, pint.Quantity):
         raise TypeError(
@@ -113,7 +113,14 @@ def to_magnitude(value, name: str, si_unit: str, display_unit: str):
                 f"off by 2*pi"
             ),
         )
-    return np.asarray(value.to(si_unit).magnitude, dtype=float)
+    try:
+        return np.asarray(value.to(si_unit).magnitude, dtype=float)
+    except DimensionalityError:
+        what = f"{name} ({meaning})" if meaning else name
+        raise DimensionalityError(
+            value.units, ureg.Unit(si_unit),
+            extra_msg=f": {what} needs a unit of {ureg.Unit(si_unit).dimensionality}, e.g. {display_unit!r}",
+        ) from None
 
 
 def require_range(x, name: str, unit: str, low=0.0, high=math.inf,

@@ -9,10 +9,10 @@ from hypothesis import strategies as st
 
 import pmcalc
 from pmcalc import Q_
+from pmcalc.core.symbols import info, sym
 from pmcalc.equations import available, get, numeric
 from pmcalc.equations.convert import exact, in_units
 from pmcalc.equations.printed import printed, printed_alternates
-from pmcalc.symbols import info, sym
 
 NUMBERS = [1, 2, 3, 4]
 

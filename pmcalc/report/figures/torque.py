@@ -21,13 +21,13 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-from . import forces
-from . import requirements as req
-from .axial_module import AxialModule, Motor, design
-from .data import rocks
-from .kinematics import LAWS, cam, law_title
-from .swashplate import SwashPlateMotor, design_motor, ripple_closed_form
-from .units import Q_, sigfig
+from ... import forces
+from ... import requirements as req
+from ...axial_module import AxialModule, Motor, design
+from ...core.data import rocks
+from ...core.units import Q_, sigfig
+from ...kinematics import LAWS, cam, law_title
+from ...swashplate import SwashPlateMotor, design_motor, ripple_closed_form
 
 PISTON_COUNTS = tuple(range(3, 13))
 MODULES = (1, 2, 3, 4)

@@ -19,9 +19,9 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-from .axial_module import AxialModule
-from .kinematics import LAWS, CamLaw, cam, law_title
-from .units import Q_, sigfig
+from ...axial_module import AxialModule
+from ...core.units import Q_, sigfig
+from ...kinematics import LAWS, CamLaw, cam, law_title
 
 HARMONICS = (1, 2, 3)
 RATIOS = np.round(np.arange(0.1, 4.01, 0.1), 2)

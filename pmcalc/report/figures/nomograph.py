@@ -16,9 +16,9 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-from . import requirements as req
-from .data import requirements_design, rocks
-from .units import Q_, label, sigfig
+from ... import requirements as req
+from ...core.data import requirements_design, rocks
+from ...core.units import Q_, label, sigfig
 
 K_UNIT, T_UNIT, P_UNIT = "ft*lbf/(in/rev)", "ft*lbf", "hp"
 D_UNIT, DOC_UNIT, ROP_UNIT, N_UNIT = "in", "in/rev", "ft/hr", "rpm"

@@ -30,7 +30,7 @@ class DataError(ValueError):
 
 def data_dir() -> Path:
     """``data/`` of the repository (or ``$PMCALC_DATA``)."""
-    path = Path(os.environ.get("PMCALC_DATA", Path(__file__).resolve().parents[1] / "data"))
+    path = Path(os.environ.get("PMCALC_DATA", Path(__file__).resolve().parents[2] / "data"))
     if not path.is_dir():
         raise DataError(f"data directory {path} not found (set PMCALC_DATA to the repo's data/)")
     return path

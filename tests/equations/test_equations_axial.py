@@ -5,11 +5,11 @@ import sympy as sp
 
 import pmcalc
 from pmcalc import Q_
+from pmcalc.core.symbols import info, sym
 from pmcalc.equations import available, get
 from pmcalc.equations.axial import ideal_mean_torque, law_kinematics, pressure_angle_relation, rise_law, time_rates
 from pmcalc.equations.printed import ERRATA, printed, printed_alternates
-from pmcalc.show import check_printed
-from pmcalc.symbols import info, sym
+from pmcalc.report.equations import check_printed
 
 NUMBERS = list(range(5, 16))
 

@@ -6,7 +6,7 @@ import pytest
 
 from pmcalc import Q_
 from pmcalc.axial_module import Motor, design_module
-from pmcalc.cam_explorer import CamExplorer
+from pmcalc.report.explorers.cam import CamExplorer
 
 
 @pytest.fixture(scope="module")

@@ -2,7 +2,7 @@
 
 import pytest
 
-from pmcalc.data import DataError, load_parameters, load_rocks, requirements_design, rocks
+from pmcalc.core.data import DataError, load_parameters, load_rocks, requirements_design, rocks
 
 HEADER = "key,name,ucs,ucs_low,ucs_high,unit,status,source,note\n"
 GOOD = "x,Rock X,10,,,ksi,cited,Some source,\n"

@@ -12,10 +12,10 @@ import ipywidgets as w
 import matplotlib.pyplot as plt
 from IPython.display import display
 
-from . import nomograph as nm
-from . import requirements as req
-from .data import requirements_design, rocks
-from .units import Q_
+from ... import requirements as req
+from ...core.data import requirements_design, rocks
+from ...core.units import Q_
+from ..figures import nomograph as nm
 
 CUSTOM = "custom"
 

@@ -4,8 +4,8 @@ import pytest
 
 from pmcalc import Q_
 from pmcalc import requirements as req
-from pmcalc.data import rocks
-from pmcalc.requirements_explorer import RequirementsExplorer
+from pmcalc.core.data import rocks
+from pmcalc.report.explorers.requirements import RequirementsExplorer
 
 
 @pytest.fixture(scope="module")

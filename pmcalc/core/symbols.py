@@ -25,7 +25,7 @@ class Sym:
 
     ``unit`` is how the report shows the quantity; ``si`` is the coherent unit of
     the floats pmcalc computes with (a revolution counts as one unit of angle in
-    per-revolution quantities, see :mod:`pmcalc.units`). ``low``/``high`` bound
+    per-revolution quantities, see :mod:`pmcalc.core.units`). ``low``/``high`` bound
     the physically meaningful values (exclusive unless ``*_inclusive``).
     """
 
@@ -89,7 +89,8 @@ _ROWS = [
      "eq. 9 of the paper prints s where the stroke S is meant"),
     ("S", "S", "piston stroke", "in", "m", "pos", ""),
     ("t", "t", "time", "s", "s", "real", ""),
-    ("T", "T", "torque", "ft*lbf", "N*m", "nonneg", ""),
+    ("T", "T", "torque delivered to the bit, or by a motor", "ft*lbf", "N*m", "nonneg",
+     "a module's signed torque on the rotor is T_r"),
     ("t_p", "t_p", "pressure cycle period", "s", "s", "pos", ""),
     ("t_t", "t_t", "total cycle period", "s", "s", "pos", ""),
     ("T_RP", "T_{RP}", "rotary piston torque", "ft*lbf", "N*m", "real", ""),
@@ -106,7 +107,7 @@ _ROWS = [
     ("beta", r"\beta", "rotor angle for piston rise to full stroke", "deg", "rad", "pos", ""),
     ("beta_f", r"\beta_f", "bulk modulus of the fluid", "psi", "Pa", "pos", ""),
     ("delta", r"\delta", "depth of cut per revolution", "in/rev", "m/rev", "pos",
-     "a length per revolution: pint counts a revolution as 2 pi rad, see pmcalc.units"),
+     "a length per revolution: pint counts a revolution as 2 pi rad, see pmcalc.core.units"),
     ("epsilon", r"\varepsilon", "intrinsic specific energy of the rock, taken as its UCS", "psi", "Pa", "pos", ""),
     ("theta", r"\theta", "rotation angle", "deg", "rad", "real", ""),
     ("mu", r"\mu", "friction coefficient", "", "", "unit", ""),
@@ -131,7 +132,8 @@ _EXTRA = [
     ("eta_m", r"\eta_m", "mechanical (torque) efficiency of a PDM", "", "", "eff", ""),
     ("C_s", "C_s", "slip coefficient of a PDM: leakage flow past the seal lines per unit differential pressure",
      "gpm/psi", "m**3/(s*Pa)", "nonneg", ""),
-    ("Delta_p_m", r"\Delta p_m", "differential pressure across a motor", "psi", "Pa", "nonneg", ""),
+    ("Delta_p_m", r"\Delta p_m", "differential pressure across a motor or module (supply less exhaust)",
+     "psi", "Pa", "nonneg", ""),
     ("Q_s", "Q_s", "slip (leakage) flow of a PDM", "gpm", "m**3/s", "nonneg", ""),
     ("P_h", "P_h", "hydraulic power delivered to a motor, Q Delta p_m", "hp", "W", "nonneg", ""),
     ("eta", r"\eta", "overall efficiency of a motor, P_m / P_h", "", "", "eff", ""),
@@ -142,10 +144,16 @@ _EXTRA = [
      "in/s**2", "m/s**2", "real", ""),
     ("u", "u", "normalised rise angle theta/beta of a cam law (Mabie and Ocvirk)", "", "", "real", ""),
     ("D_p", "D_p", "ideal displacement per revolution of a piston module or motor", "in**3/rev", "m**3/rev",
-     "pos", "a volume per revolution: pint counts a revolution as 2 pi rad, see pmcalc.units"),
+     "pos", "a volume per revolution: pint counts a revolution as 2 pi rad, see pmcalc.core.units"),
     ("T_bar", r"\bar{T}", "mean torque over a revolution", "ft*lbf", "N*m", "real", ""),
     ("n_p", "n_p", "number of pistons of a swash-plate motor", "", "", "pos", ""),
     ("R_s", "R_s", "pitch radius of the piston circle of a swash-plate motor", "in", "m", "pos", ""),
+    ("d_p", "d_p", "piston bore of a swash-plate motor", "in", "m", "pos", ""),
+    ("d_l", "d_l", "liner bore of an axial module (outer diameter of the annular piston)", "in", "m", "pos", ""),
+    ("d_r", "d_r", "rotor diameter through an axial module (inner diameter of the annular piston)", "in", "m",
+     "pos", ""),
+    ("T_r", "T_r", "torque on the rotor from a module or motor, signed (negative: the module absorbs torque)",
+     "ft*lbf", "N*m", "real", "eq. 15's T for one module; the sum over the modules for a motor"),
 ]
 
 _RANGES = {

@@ -1,7 +1,7 @@
 import pytest
 
 from pmcalc import Q_, ureg
-from pmcalc.units import angle_exponent, fmt, sigfig
+from pmcalc.core.units import angle_exponent, fmt, sigfig
 
 
 def test_one_application_registry():

@@ -1,0 +1,39 @@
+"""Display the paper's equations in the report, from the sympy objects pmcalc computes with.
+
+:func:`equation` is the tagged printed form (the object glued into the chapters' labelled
+equations), :func:`derivation` its numbered derivation steps, :func:`check_printed` the line
+stating that the derived form equals the paper's printed one.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+from IPython.display import Markdown, Math
+
+from ..core.symbols import latex
+from ..equations import get
+from ..equations.printed import printed, printed_alternates
+
+
+def equation(number: int) -> Math:
+    """The printed form of equation ``number``, tagged with the paper's number."""
+    return Math(get(number).latex(tag=True))
+
+
+def derivation(number: int) -> Markdown:
+    """The derivation steps of equation ``number``: a numbered list, each step's result as math."""
+    rows = [f"{i}. {step.text}:\n\n   $$ {latex(step.expr)} $$\n"
+            for i, step in enumerate(get(number).steps, start=1)]
+    return Markdown(f"**Derivation of eq. ({number})** ({get(number).basis})\n\n" + "\n".join(rows))
+
+
+def check_printed(number: int) -> str:
+    """A line stating that the derived form minus the paper's printed form simplifies to 0."""
+    eq = get(number)
+    derived = [eq.printed] + [alt for alt, _ in eq.alternates]
+    paper = [printed(number)] + printed_alternates(number)
+    residues = [sp.simplify(d.rhs - p.rhs) for d, p in zip(derived, paper, strict=True)]
+    same_subject = all(d.lhs == p.lhs for d, p in zip(derived, paper, strict=True))
+    status = "equal" if same_subject and all(r == 0 for r in residues) else "DIFFERENT"
+    return (f"eq. ({number}) {status} to the paper's printed form: "
+            f"derived - printed = {', '.join(str(r) for r in residues)}")

@@ -1,0 +1,1 @@
+"""The report's ipywidgets explorers, on the shared :class:`.base.Explorer`."""

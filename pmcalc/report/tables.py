@@ -1,0 +1,31 @@
+"""Tables of the report: data with their provenance, as Markdown the book renders."""
+
+from __future__ import annotations
+
+from IPython.display import Markdown
+
+from ..core.units import sigfig
+
+
+def _md_cell(text: str) -> str:
+    return str(text).replace("|", "\\|").replace("\n", " ")
+
+
+def rock_table(rocks) -> Markdown:
+    """The rocks with their UCS, range, status and source, as a Markdown table."""
+    lines = ["| rock | UCS [ksi] | range [ksi] | status | source or reason |", "|---|---|---|---|---|"]
+    for r in rocks.values():
+        span = (f"{sigfig(r.ucs_low.to('ksi').m)}–{sigfig(r.ucs_high.to('ksi').m)}"
+                if r.ucs_low is not None else "")
+        why = r.source + (f" ({r.note})" if r.note and r.source else r.note)
+        lines.append(f"| {r.name} | {sigfig(r.ucs.to('ksi').m)} | {span} | **{r.status}** | {_md_cell(why)} |")
+    return Markdown("\n".join(lines))
+
+
+def design_table(parameters) -> Markdown:
+    """Design parameters with value, status and source or reason, as a Markdown table."""
+    lines = ["| design value | value | status | source or reason |", "|---|---|---|---|"]
+    for name, p in parameters.items():
+        why = p.source if p.status == "cited" else p.reason
+        lines.append(f"| `{name}` | {p.shown().replace('*', '·')} | **{p.status}** | {_md_cell(why)} |")
+    return Markdown("\n".join(lines))
