@@ -1,8 +1,17 @@
+# Chapters are numbered by the book (1, 2, ...; sections 3.1, 3.2, ...); the paper's own section
+# numbers are given in each chapter's subtitle. Nomenclature and bibliography are unnumbered.
 format: jb-book
 root: intro
-chapters:
-  - file: chapters/nomenclature
-  - file: chapters/01_requirements
-  - file: chapters/02_reference_pdm
-  - file: chapters/03_piston_motors
-  - file: chapters/bibliography
+parts:
+  - caption: Reference
+    chapters:
+      - file: chapters/nomenclature
+  - caption: The report
+    numbered: true
+    chapters:
+      - file: chapters/01_requirements
+      - file: chapters/02_reference_pdm
+      - file: chapters/03_piston_motors
+  - caption: Sources
+    chapters:
+      - file: chapters/bibliography

@@ -6,6 +6,10 @@ motor, a bit and a rock, the deepest cut the motor can hold is where the require
 torque (eq. 2) reaches the motor's torque at a differential pressure limit; the
 fastest drilling is that cut times the motor's speed at that load and its maximum
 flow (eq. 3). :func:`capability` does this for every bit and rock.
+
+The survey of Figure 2 is read here too: :func:`survey_points` says for each surveyed
+motor where its power comes from (cited, model, or an upper bound), and
+:func:`requirement_band` gives the requirement of the bits a motor size serves.
 """
 
 from __future__ import annotations
@@ -14,8 +18,10 @@ from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
+import pint
 
 from . import requirements as req
+from .core.data import SurveyMotor
 from .core.units import Q_, sigfig
 from .pdm import PDM
 
@@ -84,3 +90,58 @@ def largest_bit(motor: PDM, ucs, depth_of_cut, *, limit=None, factor=1.0):
     # Torque grows with d^2 (eq. 2): scale a 1 in bit's requirement.
     t1 = req.bit_torque(Q_(1.0, "in"), ucs, depth_of_cut, factor=factor)
     return Q_(float(np.sqrt((t / t1).to("dimensionless").m)), "in")
+
+
+@dataclass(frozen=True)
+class SurveyPoint:
+    """One surveyed motor on Figure 2: its size, cited torques, and its power with where it comes from."""
+
+    name: str
+    outer_diameter: pint.Quantity
+    operating_torque: pint.Quantity
+    stall_torque: pint.Quantity | None
+    power: pint.Quantity | None
+    power_from: str
+
+
+def survey_points(survey: list[SurveyMotor], models: dict[str, PDM]) -> list[SurveyPoint]:
+    """Torque and power of each surveyed motor, with how each number was obtained.
+
+    Torque is the cited operating (rated) torque, and the cited stall torque where
+    given. Power is cited where the source gives it; otherwise, for a motor with a
+    calibrated model, the model's power at the operating line and maximum flow;
+    otherwise, with a cited rev/gal and flow, the no-slip bound T N at maximum flow.
+    """
+    points = []
+    for m in survey:
+        power, how = None, "not available"
+        if m.power is not None:
+            power, how = m.power, "cited"
+        elif m.name in models:
+            model = models[m.name]
+            power = model.output_power(model.flow_max, model.operating_differential_pressure)
+            how = "model (assumed flow and slip)"
+        elif m.rev_per_gal is not None and m.flow_max is not None and m.operating_torque is not None:
+            speed = (m.rev_per_gal * m.flow_max).to("rpm")
+            power = req.motor_power(m.operating_torque, speed)
+            how = "upper bound: no-slip speed at max flow"
+        points.append(SurveyPoint(m.name, m.outer_diameter, m.operating_torque or m.stall_torque, m.stall_torque,
+                                  power, how))
+    return points
+
+
+def requirement_band(motor_od, ratio, ucs, depth_of_cut, speed):
+    """Minimum torque and power for the bits a motor of outer diameter ``motor_od`` serves.
+
+    The bits span ``ratio[0]..ratio[1]`` times the motor diameter (an assumed rule).
+    Returns (torque_low, torque_high, power_low, power_high) as quantities.
+
+    >>> from pmcalc import Q_
+    >>> t_lo, t_hi, p_lo, p_hi = requirement_band(Q_(2.875, "in"), Q_([1.2, 1.65], ""), Q_(44, "ksi"),
+    ...                                           Q_(0.1, "in/rev"), Q_(150, "rpm"))
+    >>> round(t_lo.to("ft*lbf").m, 1), round(t_hi.to("ft*lbf").m, 1)  # (1.2 * 2.875)^2 44000 0.1 / 96
+    (545.5, 1031.4)
+    """
+    lo, hi = (motor_od * float(r) for r in np.atleast_1d(ratio.to("dimensionless").m))
+    t_lo, t_hi = req.bit_torque(lo, ucs, depth_of_cut), req.bit_torque(hi, ucs, depth_of_cut)
+    return t_lo, t_hi, req.motor_power(t_lo, speed), req.motor_power(t_hi, speed)

@@ -11,7 +11,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-KEYS = ("text/plain", "text/markdown", "text/latex")
+KEYS = ("text/plain", "text/markdown", "text/latex", "application/papermill.record/text/latex")
 
 
 def texts(nb: dict) -> list[str]:

@@ -37,3 +37,19 @@ def check_printed(number: int) -> str:
     status = "equal" if same_subject and all(r == 0 for r in residues) else "DIFFERENT"
     return (f"eq. ({number}) {status} to the paper's printed form: "
             f"derived - printed = {', '.join(str(r) for r in residues)}")
+
+
+def glue_equation(number: int) -> None:
+    """Glue the tagged printed form of equation ``number`` as ``eq-<number>`` for the book (no cell output).
+
+    A chapter places it with a target and a ``glue:math`` directive, so that the prose can
+    reference it: ``(eq-5)=`` then ```` ```{glue:math} eq-5 ``` ````, and ``{ref}`eq. (5) <eq-5>```.
+    """
+    from myst_nb import glue
+
+    glue(f"eq-{number}", equation(number), display=False)
+
+
+def equation_block(*numbers: int) -> str:
+    """The MyST that places the glued equations ``numbers`` with their targets (what a chapter's cell holds)."""
+    return "\n\n".join(f"(eq-{n})=\n```{{glue:math}} eq-{n}\n```" for n in numbers)

@@ -29,3 +29,9 @@ def design_table(parameters) -> Markdown:
         why = p.source if p.status == "cited" else p.reason
         lines.append(f"| `{name}` | {p.shown().replace('*', '·')} | **{p.status}** | {_md_cell(why)} |")
     return Markdown("\n".join(lines))
+
+
+def markdown(frame, title: str = "", index: bool = True) -> Markdown:
+    """A DataFrame of already rounded values as a Markdown table (wide summaries fit the page this way)."""
+    table = frame.to_markdown(index=index, disable_numparse=True)
+    return Markdown((f"**{title}**\n\n" if title else "") + table)

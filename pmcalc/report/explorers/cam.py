@@ -13,14 +13,13 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import ipywidgets as w
-import matplotlib.pyplot as plt
 import numpy as np
-from IPython.display import display
 
 from ... import forces
 from ...axial_module import AxialModule, Motor, StartUp, TorqueStats, design
 from ...core.units import Q_, sigfig
 from ...kinematics import LAWS, cam, law_title
+from .base import LAYOUT, STYLE, Explorer, slider
 
 
 @dataclass(frozen=True)
@@ -42,22 +41,14 @@ class CamResult:
         return float(self.mean_torque / self.ideal_mean_torque)
 
 
-class CamExplorer:
+class CamExplorer(Explorer):
     """Widgets in, the module and motor numbers out. ``draw=False`` skips the figure (fast tests)."""
 
     def __init__(self, draw: bool = True):
         d = design()
-        style = {"description_width": "12em"}
-        layout = w.Layout(width="30em")
-
-        def slider(value, lo, hi, step, text, integer=False):
-            cls = w.IntSlider if integer else w.FloatSlider
-            return cls(value=value, min=lo, max=hi, step=step, description=text, style=style, layout=layout,
-                       continuous_update=False)
-
-        self.controls = {
+        controls = {
             "law": w.Dropdown(options=[(law_title(k), k) for k in LAWS], value=d["law"].value,
-                              description="cam law", style=style, layout=layout),
+                              description="cam law", style=STYLE, layout=LAYOUT),
             "harmonics": slider(int(d["harmonics"].value.m), 1, 4, 1, "harmonics m", integer=True),
             "stroke": slider(d["stroke"].value.to("in").m, 0.25, 3.0, 0.0625, "stroke S [in]"),
             "radius": slider(d["cam_radius"].value.to("in").m, 0.4, 1.1, 0.025, "cam radius r [in]"),
@@ -68,21 +59,12 @@ class CamExplorer:
             "modules": slider(2, 1, 4, 1, "modules", integer=True),
         }
         self._geometry = (d["liner_bore"].value, d["rotor_diameter"].value, d["piston_mass"].value)
-        self.readout = w.HTML()
-        self.output = w.Output()
-        self._draw = draw
-        self._shown = False
-        self.fig = self.axes = None
-        if draw:
-            with plt.ioff():
-                self.fig = plt.figure(figsize=(11, 6.5))
-                self.axes = self.fig.subplots(2, 2).ravel()
+        super().__init__(controls, draw)
+        self.axes = self.fig.subplots(2, 2).ravel() if draw else None
         self.result: CamResult | None = None
         self.error = ""
-        for control in self.controls.values():
-            control.observe(lambda change: self.update(), names="value")
+        self.observe()
         self.update()
-        self.widget = w.VBox([w.HBox([w.VBox(list(self.controls.values())), self.readout]), self.output])
 
     def _module(self) -> AxialModule:
         c = self.controls
@@ -108,8 +90,7 @@ class CamExplorer:
         self.readout.value = self._html()
         if self._draw:
             self._plot()
-            if self._shown:
-                self._render()
+            self.refresh()
 
     def _html(self) -> str:
         if self.result is None:
@@ -161,11 +142,6 @@ class CamExplorer:
             ax.set_xlabel("rotor angle [deg]")
         self.fig.tight_layout()
 
-    def _render(self):
-        with self.output:
-            self.output.clear_output(wait=True)
-            display(self.fig)
-
     def summary(self) -> str:
         """The explorer's numbers as text (3-4 significant digits)."""
         if self.result is None:
@@ -180,11 +156,3 @@ class CamExplorer:
                 f"dp D/2pi = {sigfig(r.ideal_mean_torque.to('ft*lbf').m)}); {r.modules} modules: mean "
                 f"{sigfig(r.motor.mean.to('ft*lbf').m)}, min {sigfig(r.motor.minimum.to('ft*lbf').m)} ft·lbf, "
                 f"ripple {sigfig(100 * r.motor.ripple, 3)} %; {r.start.describe()}")
-
-    def _ipython_display_(self):
-        # The figure goes into the Output widget only once the explorer is shown, so that
-        # building one (in a script or a test) prints nothing.
-        self._shown = True
-        if self._draw:
-            self._render()
-        display(self.widget)

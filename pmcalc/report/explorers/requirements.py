@@ -9,18 +9,17 @@ is how the tests check it.
 from __future__ import annotations
 
 import ipywidgets as w
-import matplotlib.pyplot as plt
-from IPython.display import display
 
 from ... import requirements as req
 from ...core.data import requirements_design, rocks
 from ...core.units import Q_
 from ..figures import nomograph as nm
+from .base import Explorer
 
 CUSTOM = "custom"
 
 
-class RequirementsExplorer:
+class RequirementsExplorer(Explorer):
     """Widgets in, the nomograph answer out. ``draw=False`` skips the figure (fast tests)."""
 
     def __init__(self, draw: bool = True):
@@ -50,21 +49,16 @@ class RequirementsExplorer:
                 value=1.0, min=1.0, max=3.0, step=0.05, description="requirement factor k_r",
                 style=style, layout=layout),
         }
-        self.readout = w.HTML()
-        self.output = w.Output()
-        self._draw = draw
-        self._shown = False
-        self.fig = self.axes = None
         self._artists = []
-        if draw:
-            with plt.ioff():
-                self.fig, self.axes, _ = nm.draw(self.inputs)
-        for control in self.controls.values():
-            control.observe(self._on_change, names="value")
+        super().__init__(self.controls, draw)
+        self.axes = self.fig.axes if draw else None
+        self.observe(self._on_change)
         self.result: req.Requirement | None = None
         self.update()
-        self.widget = w.VBox([w.HBox([w.VBox(list(self.controls.values())), self.readout]),
-                              self.output])
+
+    def make_figure(self):
+        fig, _, _ = nm.draw(self.inputs)
+        return fig
 
     def _on_change(self, change):
         if change["owner"] is self.controls["rock"]:
@@ -103,21 +97,7 @@ class RequirementsExplorer:
             for artist in self._artists:
                 artist.remove()
             self._artists = nm.mark(self.axes, r)
-            if self._shown:
-                self._render()
-
-    def _render(self):
-        with self.output:
-            self.output.clear_output(wait=True)
-            display(self.fig)
+            self.refresh()
 
     def summary(self) -> str:
         return nm.describe(self.result)
-
-    def _ipython_display_(self):
-        # The figure goes into the Output widget only once the explorer is shown, so that
-        # building one (in a script or a test) prints nothing.
-        self._shown = True
-        if self._draw:
-            self._render()
-        display(self.widget)

@@ -5,37 +5,33 @@
 - :func:`draw_laws`: displacement, velocity, acceleration and pressure angle of the
   harmonic, cycloidal and 3-4-5 laws against rotor angle (Figures 9-10);
 - :func:`draw_preferred_ratio`: maximum pressure angle, mean torque per unit axial
-  force and drive efficiency against S/r for each law and harmonic count.
+  force and drive efficiency against S/r for each law and harmonic count, from
+  :func:`pmcalc.cam_design.ratio_study`.
 
-Each has a ``*_summary`` giving its key numbers as text (3-4 significant digits).
+Each has a ``*_summary`` giving its key numbers (3-4 significant digits).
 """
 
 from __future__ import annotations
 
 import math
-from functools import cache
 
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
 from ...axial_module import AxialModule
+from ...cam_design import RATIOS, PreferredRatio, RatioSweep
 from ...core.units import Q_, sigfig
 from ...kinematics import LAWS, CamLaw, cam, law_title
+from ..tables import markdown
+from .common import deg_axis
 
 HARMONICS = (1, 2, 3)
-RATIOS = np.round(np.arange(0.1, 4.01, 0.1), 2)
 _STYLE = {1: ":", 2: "-", 3: "--"}
 
 
 def _theta(points: int = 721):
     return Q_(np.linspace(0, 360, points), "deg")
-
-
-def _deg_axis(ax, top=360):
-    ax.set_xlim(0, top)
-    ax.set_xticks(np.arange(0, top + 1, 45))
-    ax.grid(True, alpha=0.3)
 
 
 # --- Figure 8 -----------------------------------------------------------------------------------
@@ -48,7 +44,7 @@ def draw_barrel_cam(design_cam: CamLaw, fig=None):
     for m in HARMONICS:
         c = cam(design_cam.law, design_cam.stroke, design_cam.radius, m)
         ax.plot(th.m, c.displacement(th).to("in").m, _STYLE[m], label=f"m = {m} (beta = {c.rise_angle.m:g} deg)")
-    _deg_axis(ax)
+    deg_axis(ax)
     ax.set(xlabel=r"rotor angle $\theta$ [deg]", ylabel="piston displacement $z$ [in]",
            title=f"(a) track unrolled, S = {sigfig(design_cam.stroke.to('in').m)} in")
     ax.legend(fontsize=8, loc="lower right")
@@ -102,7 +98,7 @@ def draw_laws(stroke, radius, harmonics, fig=None):
         for ax, (what, unit, _) in zip(axes, _PANELS, strict=True):
             ax.plot(th.m, getattr(c, what)(th).to(unit).m, label=law_title(law))
     for ax, (_, _, ylabel), letter in zip(axes, _PANELS, "abcd", strict=True):
-        _deg_axis(ax)
+        deg_axis(ax)
         ax.set_ylabel(ylabel)
         ax.set_title(f"({letter})", loc="left")
         ax.axhline(0, color="0.4", lw=0.6)
@@ -114,69 +110,47 @@ def draw_laws(stroke, radius, harmonics, fig=None):
     return fig
 
 
-def laws_summary(stroke, radius, harmonics, rotary_speed) -> str:
-    """Peaks of v, a (per radian and in time) and phi for the three laws."""
+def laws_summary(stroke, radius, harmonics, rotary_speed):
+    """Peaks of v, a (per radian and in time) and phi for the three laws, as a Markdown table."""
     rows = []
-    th = _theta(14401)
+    w = rotary_speed.to("rad/s").m
+    n = sigfig(rotary_speed.to("rpm").m)
     for law in LAWS:
         c = cam(law, stroke, radius, harmonics)
-        a = c.acceleration(th).to("in/rad**2").m
-        a_time = c.acceleration_in_time(th, rotary_speed).to("in/s**2").m
         rows.append({
             "law": law_title(law),
             "peak v [in/rad]": sigfig(c.peak_velocity.to("in/rad").m),
-            "peak |a| [in/rad^2]": sigfig(np.abs(a).max()),
-            "a at dwell [in/rad^2]": sigfig(abs(c.acceleration(Q_(0, "deg")).to("in/rad**2").m) + 0.0),
-            f"peak |dz/dt| at {sigfig(rotary_speed.to('rpm').m)} rpm [in/s]": sigfig(
-                np.abs(c.velocity_in_time(th, rotary_speed).to("in/s").m).max()),
-            f"peak |a| at {sigfig(rotary_speed.to('rpm').m)} rpm [g]": sigfig(
-                Q_(np.abs(a_time).max(), "in/s**2").to("standard_gravity").m),
+            "peak abs(a) [in/rad²]": sigfig(c.peak_acceleration.to("in/rad**2").m),
+            "a at dwell [in/rad²]": sigfig(abs(c.acceleration(Q_(0, "deg")).to("in/rad**2").m) + 0.0),
+            f"peak dz/dt at {n} rpm [in/s]": sigfig(c.peak_velocity.to("in/rad").m * w),
+            f"peak abs(a) at {n} rpm [g]": sigfig(
+                Q_(c.peak_acceleration.to("in/rad**2").m * w**2, "in/s**2").to("standard_gravity").m),
             "max phi [deg]": sigfig(c.max_pressure_angle.to("deg").m),
         })
-    head = (f"Figures 9-10 summary: S = {sigfig(stroke.to('in').m)} in, r = {sigfig(radius.to('in').m)} in, "
-            f"m = {harmonics}")
-    return head + "\n" + pd.DataFrame(rows).set_index("law").to_string()
+    title = (f"Figures 9-10 summary: S = {sigfig(stroke.to('in').m)} in, r = {sigfig(radius.to('in').m)} in, "
+             f"m = {harmonics}")
+    return markdown(pd.DataFrame(rows), title, index=False)
 
 
 # --- the preferred ratio of stroke to radius -----------------------------------------------------------
 
-@cache
-def _ratio_table(law: str, m: int, friction: float) -> pd.DataFrame:
-    """phi_max, mean torque per unit force and radius, and efficiency against S/r (no inertia)."""
-    r = Q_(1.0, "in")
-    rows = []
-    for x in RATIOS:
-        module = AxialModule(cam(law, r * float(x), r, m), Q_(1.0, "in**2"), Q_(1.0, "lb"), friction)
-        dp = Q_(1.0, "psi")  # F_A = dp A_p = 1 lbf
-        with_mu = module.mean_torque(dp).to("in*lbf").m
-        ideal = module.ideal_mean_torque(dp).to("in*lbf").m
-        rows.append({"S/r": x, "phi_max": module.cam.max_pressure_angle.to("deg").m,
-                     "T/(F r)": with_mu, "T0/(F r)": ideal, "efficiency": with_mu / ideal})
-    return pd.DataFrame(rows).set_index("S/r")
+def draw_preferred_ratio(study: dict[tuple, RatioSweep], design_cam: CamLaw | None = None, fig=None):
+    """(a) phi_max, (b) mean torque per unit force and radius, (c) drive efficiency, against S/r.
 
-
-def preferred_ratio(law: str, m: int, friction: float) -> tuple[float, float, float]:
-    """The S/r of the highest mean drive efficiency (grid of 0.1), the phi_max and efficiency there."""
-    t = _ratio_table(law, m, float(friction))
-    best = t["efficiency"].idxmax()
-    return float(best), float(t.loc[best, "phi_max"]), float(t.loc[best, "efficiency"])
-
-
-def draw_preferred_ratio(friction: float, design_cam: CamLaw | None = None, fig=None):
-    """(a) phi_max, (b) mean torque per unit force and radius, (c) drive efficiency, against S/r."""
+    ``study`` is :func:`pmcalc.cam_design.ratio_study`: (law, m) -> RatioSweep.
+    """
     fig = fig or plt.figure(figsize=(12, 4.2))
     axes = fig.subplots(1, 3)
     colors = dict(zip(LAWS, plt.rcParams["axes.prop_cycle"].by_key()["color"], strict=False))
-    for law in LAWS:
-        for m in HARMONICS:
-            t = _ratio_table(law, m, float(friction))
-            kw = dict(color=colors[law], ls=_STYLE[m], label=f"{law_title(law)}, m = {m}")
-            axes[0].plot(t.index, t["phi_max"], **kw)
-            axes[1].plot(t.index, t["T/(F r)"], **kw)
-            axes[2].plot(t.index, t["efficiency"], **kw)
-    for m in HARMONICS:
-        t = _ratio_table("harmonic", m, float(friction))
-        axes[1].plot(t.index, t["T0/(F r)"], color="0.3", lw=0.8, ls=_STYLE[m])
+    friction = next(iter(study.values())).friction
+    for (law, m), t in study.items():
+        kw = dict(color=colors[law], ls=_STYLE.get(m, "-"), label=f"{law_title(law)}, m = {m}")
+        axes[0].plot(t.ratios, t.max_pressure_angle, **kw)
+        axes[1].plot(t.ratios, t.torque_per_force, **kw)
+        axes[2].plot(t.ratios, t.efficiency, **kw)
+    for (law, m), t in study.items():
+        if law == "harmonic":
+            axes[1].plot(t.ratios, t.ideal_torque_per_force, color="0.3", lw=0.8, ls=_STYLE.get(m, "-"))
     axes[1].text(0.05, 0.95, "grey: without friction, mS/(pi r)", transform=axes[1].transAxes, fontsize=7, va="top")
     axes[0].set(ylabel=r"maximum pressure angle $\phi_{max}$ [deg]", title="(a) pressure angle")
     axes[1].set(ylabel=r"mean torque per unit force $\bar T/(F_A r)$", title=f"(b) torque, mu = {friction:g}")
@@ -195,15 +169,12 @@ def draw_preferred_ratio(friction: float, design_cam: CamLaw | None = None, fig=
     return fig
 
 
-def preferred_ratio_summary(friction: float, design_module: AxialModule | None = None) -> str:
+def preferred_ratio_summary(preferred: list[PreferredRatio], design_module: AxialModule | None = None) -> str:
     """For each law and m: the S/r of best efficiency, phi_max and the efficiency there."""
-    rows = []
-    for law in LAWS:
-        for m in HARMONICS:
-            x, phi, eff = preferred_ratio(law, m, friction)
-            rows.append({"law": law_title(law), "m": m, "best S/r": sigfig(x), "phi_max there [deg]": sigfig(phi, 3),
-                         "efficiency": sigfig(eff, 3),
-                         "T/(F_A r) there": sigfig(_ratio_table(law, m, float(friction)).loc[x, "T/(F r)"], 3)})
+    rows = [{"law": law_title(p.law), "m": p.harmonics, "best S/r": sigfig(p.ratio),
+             "phi_max there [deg]": sigfig(p.max_pressure_angle, 3), "efficiency": sigfig(p.efficiency, 3),
+             "T/(F_A r) there": sigfig(p.torque_per_force, 3)} for p in preferred]
+    friction = preferred[0].friction
     text = (f"Preferred ratio summary (mu = {sigfig(friction)}, no inertia, S/r in steps of 0.1)\n"
             + pd.DataFrame(rows).set_index(["law", "m"]).to_string())
     if design_module is not None:

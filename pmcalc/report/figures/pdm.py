@@ -4,57 +4,16 @@ from __future__ import annotations
 
 import matplotlib.pyplot as plt
 import numpy as np
-import pandas as pd
 
 from ... import requirements as req
-from ...core.data import SurveyMotor
 from ...core.units import Q_, sigfig
 from ...pdm import PDM
+from ...pdm_capability import SurveyPoint, requirement_band
 
 
-def survey_points(survey: list[SurveyMotor], models: dict[str, PDM]) -> pd.DataFrame:
-    """Torque and power of each surveyed motor, with how each number was obtained.
-
-    Torque is the cited operating (rated) torque, and the cited stall torque where
-    given. Power is cited where the source gives it; otherwise, for a motor with a
-    calibrated model, the model's power at the operating line and maximum flow;
-    otherwise, with a cited rev/gal and flow, the no-slip bound T N at maximum flow.
-    """
-    rows = []
-    for m in survey:
-        power, how = None, "not available"
-        if m.power is not None:
-            power, how = m.power, "cited"
-        elif m.name in models:
-            model = models[m.name]
-            power = model.output_power(model.flow_max, model.operating_differential_pressure)
-            how = "model (assumed flow and slip)"
-        elif m.rev_per_gal is not None and m.flow_max is not None and m.operating_torque is not None:
-            speed = (m.rev_per_gal * m.flow_max).to("rpm")
-            power = req.motor_power(m.operating_torque, speed)
-            how = "upper bound: no-slip speed at max flow"
-        rows.append({
-            "motor": m.name, "OD [in]": m.outer_diameter.to("in").m,
-            "operating torque [ft·lbf]": None if m.operating_torque is None else m.operating_torque.to("ft*lbf").m,
-            "stall torque [ft·lbf]": None if m.stall_torque is None else m.stall_torque.to("ft*lbf").m,
-            "power [hp]": None if power is None else power.to("hp").m, "power from": how,
-        })
-    return pd.DataFrame.from_records(rows)
-
-
-def requirement_band(motor_od, ratio, ucs, depth_of_cut, speed):
-    """Minimum torque and power for the bits a motor of outer diameter ``motor_od`` serves.
-
-    The bits span ``ratio[0]..ratio[1]`` times the motor diameter (an assumed rule).
-    Returns (torque_low, torque_high, power_low, power_high) as quantities.
-    """
-    lo, hi = (motor_od * float(r) for r in np.atleast_1d(ratio.to("dimensionless").m))
-    t_lo, t_hi = req.bit_torque(lo, ucs, depth_of_cut), req.bit_torque(hi, ucs, depth_of_cut)
-    return t_lo, t_hi, req.motor_power(t_lo, speed), req.motor_power(t_hi, speed)
-
-
-def draw_survey(points: pd.DataFrame, rocks, ratio, depth_of_cut, speed):
-    """Figure 2: torque and power against motor size, with the requirement bands."""
+def draw_survey(points: list[SurveyPoint], rocks, ratio, depth_of_cut, speed):
+    """Figure 2: torque and power against motor size (:func:`pmcalc.pdm_capability.survey_points`),
+    with the requirement bands."""
     fig, (ax_t, ax_p) = plt.subplots(1, 2, figsize=(11, 4.5))
     od = Q_(np.linspace(2.0, 10.0, 60), "in")
     for rock, color in zip(rocks, ("tab:red", "tab:orange", "tab:green", "tab:purple"), strict=False):
@@ -62,16 +21,16 @@ def draw_survey(points: pd.DataFrame, rocks, ratio, depth_of_cut, speed):
         label = f"required, {rock.label}"
         ax_t.fill_between(od.m, t_lo.to("ft*lbf").m, t_hi.to("ft*lbf").m, color=color, alpha=0.25, label=label)
         ax_p.fill_between(od.m, p_lo.to("hp").m, p_hi.to("hp").m, color=color, alpha=0.25, label=label)
-    for _, row in points.iterrows():
-        ax_t.plot(row["OD [in]"], row["operating torque [ft·lbf]"], "ks", ms=7)
-        if pd.notna(row["stall torque [ft·lbf]"]):
-            ax_t.plot(row["OD [in]"], row["stall torque [ft·lbf]"], "ks", mfc="none", ms=7)
-        ax_t.annotate(row["motor"], (row["OD [in]"], row["operating torque [ft·lbf]"]), fontsize=7,
-                      xytext=(5, -10), textcoords="offset points")
-        if pd.notna(row["power [hp]"]):
-            marker = "o" if row["power from"].startswith("model") else "^"
-            ax_p.plot(row["OD [in]"], row["power [hp]"], "k" + marker, ms=7)
-            ax_p.annotate(f"{row['motor']}\n({row['power from']})", (row["OD [in]"], row["power [hp]"]),
+    for p in points:
+        od, t_op = p.outer_diameter.to("in").m, p.operating_torque.to("ft*lbf").m
+        ax_t.plot(od, t_op, "ks", ms=7)
+        if p.stall_torque is not None:
+            ax_t.plot(od, p.stall_torque.to("ft*lbf").m, "ks", mfc="none", ms=7)
+        ax_t.annotate(p.name, (od, t_op), fontsize=7, xytext=(5, -10), textcoords="offset points")
+        if p.power is not None:
+            marker = "o" if p.power_from.startswith("model") else "^"
+            ax_p.plot(od, p.power.to("hp").m, "k" + marker, ms=7)
+            ax_p.annotate(f"{p.name}\n({p.power_from})", (od, p.power.to("hp").m),
                           fontsize=6, xytext=(5, -14), textcoords="offset points")
     r0, r1 = ratio.to("dimensionless").m
     ax_t.set(xlabel="motor outer diameter [in]", ylabel="torque [ft·lbf]", yscale="log",
@@ -86,7 +45,7 @@ def draw_survey(points: pd.DataFrame, rocks, ratio, depth_of_cut, speed):
     return fig
 
 
-def draw_motor(motor: PDM, flows=None, pressures=None):
+def draw_pdm(motor: PDM, flows=None, pressures=None):
     """Figure 3: speed and torque of a PDM.
 
     (a) in the paper's layout: speed against differential pressure for several flow
@@ -125,7 +84,7 @@ def draw_motor(motor: PDM, flows=None, pressures=None):
     return fig
 
 
-def motor_summary(motor: PDM) -> str:
+def pdm_summary(motor: PDM) -> str:
     """Key numbers of Figure 3 (3-4 significant digits)."""
     q = [motor.flow_min, motor.flow_max]
     lines = [f"{motor.name}: torque factor {sigfig(motor.torque_factor.m)} ft·lbf/psi, "
