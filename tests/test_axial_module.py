@@ -76,8 +76,14 @@ def test_friction_takes_work_and_never_gives_it(module):
         t0 = module.torque(theta, DP, speed, friction=0.0).m
         t = module.torque(theta, DP, speed).m
         assert np.all(t <= t0 + 1e-9)
-    eff = module.mechanical_efficiency(DP)
-    assert 0.85 < eff < 0.9  # about 0.895 at mu = 0.05 and S/r = 1.5 (harmonic)
+    # The efficiency without inertia, by hand: F_A is constant over a stroke and tan(phi) = k sin(u) with
+    # k = m S / (2 r) = 1.5, so the mean torque with friction over the ideal one is
+    # (1/pi) int_0^pi (k sin u - mu) / (1 + mu k sin u) du / (2 k / pi).
+    k, mu = 1.5, 0.05
+    hand = integrate.quad(lambda u: (k * math.sin(u) - mu) / (1 + mu * k * math.sin(u)), 0, math.pi,
+                          epsabs=1e-13, epsrel=1e-13)[0] / (2 * k)
+    assert module.mechanical_efficiency(DP) == pytest.approx(hand, rel=1e-9)
+    assert round(module.mechanical_efficiency(DP), 4) == 0.8946
 
 
 def test_uniform_grid_mean_agrees_with_quadrature(module):
@@ -165,3 +171,61 @@ def test_module_torque_equals_the_harmonic_formulas_typed_in_numpy(module):
     torque = flank * force * r * (tan - mu) / (1 + mu * tan) / 12  # ft lbf
     got = module.torque(Q_(np.degrees(th), "deg"), Q_(600, "psi"), Q_(1500, "rpm")).to("ft*lbf").m
     assert got == pytest.approx(torque, rel=1e-9, abs=1e-9)
+
+
+def test_module_statistics_by_hand(module):
+    # Mean by quadrature; the module absorbs torque where tan|phi| = k |sin u| < mu, i.e. within
+    # asin(mu/k) of each dwell in u = m theta: 4 asin(mu/k) of rotor angle per revolution.
+    s = module.stats(DP, Q_(200, "rpm"))
+    assert s.mean.m == pytest.approx(module.mean_torque(DP, Q_(200, "rpm")).m, rel=1e-12)
+    assert s.absorbing.to("deg").m == pytest.approx(math.degrees(4 * math.asin(0.05 / 1.5)), abs=0.3)
+    assert module.stats(DP, friction=0.0).absorbing.m == 0
+    # The ideal torque peaks at mid-stroke: dp A_p r tan(phi_max) = dp A_p m S / 2 (r cancels).
+    ideal = module.stats(DP, friction=0.0)
+    area = math.pi / 4 * (2.25**2 - 1.0)
+    assert ideal.maximum.to("in*lbf").m == pytest.approx(600 * area * 2 * 1.3125 / 2, rel=1e-6)
+
+
+def test_peak_inertia_force_by_hand(module):
+    # m_p S m^2 / 2 omega^2 at the dwells of the harmonic law.
+    m_p, S, w = Q_(2, "lb").to("kg").m, Q_(1.3125, "in").to("m").m, Q_(200, "rpm").to("rad/s").m
+    assert module.peak_inertia_force(Q_(200, "rpm")).to("N").m == pytest.approx(m_p * S * 4 / 2 * w**2, rel=1e-9)
+
+
+def test_phasing_study(module):
+    from pmcalc.axial_module import phasing_study
+
+    rows = phasing_study(module, DP, Q_(200, "rpm"), (1, 2, 3, 4), (0.05, 0.15))
+    assert [r.modules for r in rows] == [1, 2, 3, 4]
+    assert [r.phase_step.to("deg").m for r in rows] == pytest.approx([90, 45, 30, 22.5])
+    assert [r.displacement.to("in**3/rev").m for r in rows] == pytest.approx([16.751 * n for n in (1, 2, 3, 4)],
+                                                                           rel=1e-4)
+    assert [r.start[0.05].can_start for r in rows] == [False, True, True, True]
+    assert [r.start[0.15].can_start for r in rows] == [False, True, True, True]
+    # n phased modules: n times the mean of one, the ripple falling with n.
+    one = rows[0].running.mean.m
+    assert [r.running.mean.m for r in rows] == pytest.approx([n * one for n in (1, 2, 3, 4)], rel=1e-9)
+    ripples = [r.running.ripple for r in rows]
+    assert ripples == sorted(ripples, reverse=True)
+
+
+def test_law_study_two_cycloidal_modules_are_smoother(module):
+    from pmcalc.axial_module import law_study
+
+    study = law_study(module, DP, Q_(200, "rpm"), (2,))
+    assert set(study) == set(LAWS)
+    assert study["cycloidal"][0].running.ripple < study["polynomial345"][0].running.ripple
+    assert study["polynomial345"][0].running.ripple < study["harmonic"][0].running.ripple
+
+
+def test_the_boundary_names_the_parameter(module):
+    import pint
+
+    with pytest.raises(ValueError, match=r"differential_pressure = -600 psi is outside the valid range \[0, inf\) psi"):
+        module.torque(Q_(0, "deg"), Q_(-600, "psi"))
+    with pytest.raises(pint.DimensionalityError, match="rotary_speed"):
+        module.mean_torque(DP, Q_(200, "psi"))
+    with pytest.raises(ValueError, match=r"rotor_diameter = 3 in is outside the valid range \(0, 2.25\) in"):
+        AxialModule.from_geometry(module.cam, Q_(2.25, "in"), Q_(3, "in"), Q_(2, "lb"), 0.05)
+    with pytest.raises(TypeError, match="no design value"):
+        AxialModule.from_data(strok=Q_(1, "in"))

@@ -1,4 +1,5 @@
 """The PDM model: calibration to the paper, energy, monotonic slip, bad input; the survey's sources."""
+import math
 
 import numpy as np
 import pytest
@@ -119,3 +120,24 @@ def test_capability_table_covers_every_bit_and_rock():
     table = capability_table(MOTOR, d["bit_diameters"].value, list(rocks().values()), d["max_depth_of_cut"].value)
     assert len(table) == 25
     assert (table["operating: 0.1 in/rev?"] == "yes").sum() == 3  # 4 in bit in Berea, Arizona, Mississippi
+
+
+def test_the_si_core_is_the_same_model():
+    motor = pdm.load("288-56-3")
+    dp, q = Q_(300, "psi").to("Pa").m, Q_(120, "gpm").to("m**3/s").m
+    assert motor.torque_si(dp) == pytest.approx(Q_(345, "ft*lbf").to("N*m").m, rel=1e-12)
+    # (120 - 0.02 * 300) gpm over 0.45 gal/rev = 253.3 rpm.
+    assert motor.speed_si(q, dp) == pytest.approx(Q_(114 / 0.45, "rpm").to("rev/s").m, rel=1e-12)
+    assert motor.output_power_si(q, dp) == pytest.approx(2 * math.pi * motor.torque_si(dp) * motor.speed_si(q, dp))
+    assert motor.hydraulic_power_si(q, dp) == pytest.approx(q * dp)
+    assert motor.efficiency_si(q, dp) == pytest.approx(motor.output_power_si(q, dp) / motor.hydraulic_power_si(q, dp))
+
+
+def test_differential_pressure_passes_the_one_boundary():
+    import pint
+
+    motor = pdm.load("288-56-3")
+    with pytest.raises(pint.DimensionalityError, match=r"differential_pressure \(Delta_p_m"):
+        motor.torque(Q_(300, "ft*lbf"))
+    with pytest.raises(ValueError, match=r"differential_pressure = 601 psi is outside the valid range \[0, 600\] psi"):
+        motor.torque(Q_(601, "psi"))

@@ -48,7 +48,7 @@ def test_revolution_trap():
     # The ambiguous units are refused rather than silently off by 2 pi.
     with pytest.raises(pint.DimensionalityError, match="per revolution"):
         req.bit_torque(D8, UCS44, Q_(0.1, "in"))
-    with pytest.raises(pint.DimensionalityError, match="revolutions per time"):
+    with pytest.raises(pint.DimensionalityError, match="rotary_speed .* is in revolutions or radians"):
         req.depth_of_cut(Q_(60, "ft/hr"), Q_(2, "Hz"))
 
 
@@ -159,3 +159,18 @@ def test_power_is_torque_times_omega(t, n):
     expected = (Q_(t, "ft*lbf") * Q_(n, "rpm").to("rad/s")).to("hp").m
     assert req.motor_power(Q_(t, "ft*lbf"), Q_(n, "rpm")).to("hp").m == \
         pytest.approx(expected, rel=1e-12)
+
+
+def test_the_si_core_is_the_same_calculation():
+    # 8 in bit, 44 ksi, 0.1 in/rev = 35200 in*lbf; on SI floats with delta in m/rev.
+    d, eps, delta = 0.2032, Q_(44, "ksi").to("Pa").m, Q_(0.1, "in/rev").to("m/rev").m
+    assert req.bit_torque_si(d, eps, delta) == pytest.approx(Q_(35200, "in*lbf").to("N*m").m, rel=1e-12)
+    assert req.bit_torque_si(d, eps, delta, 2.0) == pytest.approx(2 * req.bit_torque_si(d, eps, delta))
+    assert req.rock_bit_parameter_si(d, eps) * delta == pytest.approx(req.bit_torque_si(d, eps, delta))
+    n = Q_(120, "rpm").to("rev/s").m
+    rop = req.rate_of_penetration_si(delta, n)
+    assert rop == pytest.approx(Q_(60, "ft/hr").to("m/s").m, rel=1e-12)
+    assert req.depth_of_cut_si(rop, n) == pytest.approx(delta, rel=1e-12)
+    t = req.bit_torque_si(d, eps, delta)
+    assert req.motor_power_si(t, n) == pytest.approx(2 * math.pi * t * n, rel=1e-12)
+    assert req.specific_energy_si(t, d, delta) == pytest.approx(eps, rel=1e-12)

@@ -2,7 +2,7 @@
 
 import math
 
-import numpy as np
+import pint
 import pytest
 import sympy as sp
 
@@ -63,4 +63,30 @@ def test_bad_input():
         SwashPlateMotor(7, Q_(0.65, "in"), Q_(0.5, "in"), Q_(50, "deg"))
     with pytest.raises(ValueError, match="pitch_radius = -0.65 in is outside"):
         SwashPlateMotor(7, Q_(-0.65, "in"), Q_(0.5, "in"), Q_(18, "deg"))
-    assert np.isfinite(design_motor().torque(Q_([0, 10], "deg"), DP).m).all()
+    with pytest.raises(ValueError, match=r"differential_pressure = -600 psi is outside the valid range \[0, inf\)"):
+        design_motor().ideal_mean_torque(Q_(-600, "psi"))
+    with pytest.raises(pint.DimensionalityError, match=r"piston_bore \(d_p, piston bore"):
+        SwashPlateMotor(7, Q_(0.65, "in"), Q_(0.5, "psi"), Q_(18, "deg"))
+    # The torque of a piston on the pressure side at 10 deg, by hand: dp A R_s tan(alpha) sin(theta).
+    each = design_motor().piston_torque(Q_(10, "deg"), DP).to("in*lbf").m
+    a = math.pi / 4 * 0.5**2
+    assert each[0] == pytest.approx(3000 * a * 0.65 * math.tan(math.radians(18)) * math.sin(math.radians(10)))
+
+
+def test_mean_torque_is_derived_and_is_dp_d_over_2pi():
+    from pmcalc.equations.axial import mean_torque_relation
+    from pmcalc.equations.swashplate import displacement_relation, mean_torque, stroke_relation
+
+    rel = mean_torque()
+    ideal = mean_torque_relation().rhs.subs(sym("D_p"), displacement_relation().rhs).subs(
+        sym("S"), stroke_relation().rhs)
+    assert rel.lhs == sym("T_bar") and sp.simplify(rel.rhs - ideal) == 0
+
+
+def test_ripple_sweep_matches_the_closed_form():
+    from pmcalc.swashplate import ripple_sweep
+
+    sweep = ripple_sweep(design_motor(), range(3, 13), DP)
+    assert sweep.pistons == tuple(range(3, 13))
+    assert sweep.ripple == pytest.approx(sweep.closed_form, rel=1e-5)
+    assert sweep.ripples_per_revolution == (6, 4, 10, 6, 14, 8, 18, 10, 22, 12)

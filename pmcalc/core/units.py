@@ -100,27 +100,29 @@ def to_magnitude(value, name: str, si_unit: str, display_unit: str, meaning: str
             f"{name} must be a pint quantity, not a bare {type(value).__name__} "
             f"({value!r}): attach a unit, e.g. pmcalc.Q_({value!r}, {display_unit!r})"
         )
-    want = angle_exponent(si_unit)
-    have = angle_exponent(value.units)
-    if want != have:
-        per = "per revolution" if want < 0 else "in revolutions per time"
-        raise DimensionalityError(
-            value.units,
-            ureg.Unit(si_unit),
-            extra_msg=(
-                f": {name} is {per} and its unit must say so (e.g. {display_unit!r}); "
-                f"pint counts a revolution as 2*pi radians, so {value.units:~} would be "
-                f"off by 2*pi"
-            ),
-        )
+    what = f"{name} ({meaning})" if meaning else name
     try:
-        return np.asarray(value.to(si_unit).magnitude, dtype=float)
+        x = np.asarray(value.to(si_unit).magnitude, dtype=float)
     except DimensionalityError:
-        what = f"{name} ({meaning})" if meaning else name
         raise DimensionalityError(
             value.units, ureg.Unit(si_unit),
             extra_msg=f": {what} needs a unit of {ureg.Unit(si_unit).dimensionality}, e.g. {display_unit!r}",
         ) from None
+    # The dimension is right; a radian is dimensionless to pint, so check the angle separately.
+    want = angle_exponent(si_unit)
+    have = angle_exponent(value.units)
+    if want != have:
+        per = "per revolution" if want < 0 else "in revolutions or radians"
+        raise DimensionalityError(
+            value.units,
+            ureg.Unit(si_unit),
+            extra_msg=(
+                f": {what} is {per} and its unit must say so (e.g. {display_unit!r}); "
+                f"pint counts a revolution as 2*pi radians, so {value.units:~} would be "
+                f"off by 2*pi"
+            ),
+        )
+    return x
 
 
 def require_range(x, name: str, unit: str, low=0.0, high=math.inf,

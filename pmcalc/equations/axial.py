@@ -56,7 +56,7 @@ def _derivative(number: int, source: int, subject: str, title: str, what: str) -
     theta = sym("theta")
     lhs = sym(subject)
     prior = get(source)
-    in_beta = sp.Eq(lhs, sp.diff(prior.alternates[0][0].rhs, theta))
+    in_beta = sp.Eq(lhs, sp.diff(prior.alternate.rhs, theta))
     in_m = sp.Eq(lhs, sp.diff(prior.coherent.rhs, theta))
     if sp.simplify(_m_form(in_beta.rhs) - in_m.rhs) != 0:
         raise RuntimeError(f"eq. {number}: the beta and m forms disagree")
@@ -117,7 +117,7 @@ def _eq9() -> PaperEquation:
     phi, slope, v = sym("phi"), sym("dz_ds"), sym("v")
     definition = sp.Eq(phi, sp.atan(slope))
     general = pressure_angle_relation()
-    in_beta = sp.Eq(phi, general.rhs.subs(v, get(6).alternates[0][0].rhs))
+    in_beta = sp.Eq(phi, general.rhs.subs(v, get(6).alternate.rhs))
     in_m = sp.Eq(phi, general.rhs.subs(v, get(6).coherent.rhs))
     return PaperEquation(
         number=9, section=KINEMATICS, title="pressure angle of the harmonic track",
@@ -270,7 +270,7 @@ def rise_law(law: str) -> tuple[sp.Expr, tuple[Step, ...]]:
     """
     u, f = sym("u"), sp.Symbol("f")
     if law == "harmonic":
-        z5 = get(5).alternates[0][0].rhs
+        z5 = get(5).alternate.rhs
         expr = sp.simplify((z5 / sym("S")).subs(sym("theta"), sym("beta") * u))
         return expr, (Step("eq. (5) with $\\theta = \\beta u$, divided by the stroke", sp.Eq(f, expr)),)
     if law == "cycloidal":
@@ -319,7 +319,7 @@ def ideal_mean_torque() -> tuple[sp.Eq, sp.Eq, tuple[Step, ...]]:
     """
     theta, beta, S, m = sym("theta"), sym("beta"), sym("S"), sym("m")
     dp, A_p, D, T_bar = sym("p_1") - sym("p_2"), sym("A_p"), sym("D_p"), sym("T_bar")
-    v_beta = get(6).alternates[0][0].rhs
+    v_beta = get(6).alternate.rhs
     stroke_work = sp.integrate(dp * A_p * v_beta, (theta, 0, beta))
     per_rev = 2 * m * stroke_work
     displacement = sp.Eq(D, 2 * m * A_p * S)

@@ -39,6 +39,14 @@ class PaperEquation:
     steps: tuple = ()
     basis: str = ""
 
+    @property
+    def alternate(self) -> sp.Eq:
+        """The first other form the paper prints: eq. (3) with the depth of cut in in/rev, eqs. (5)-(9)
+        with the rise angle beta rather than the harmonics m."""
+        if not self.alternates:
+            raise ValueError(f"eq. {self.number} has no alternate form")
+        return self.alternates[0][0]
+
     def latex(self, tag: bool = True) -> str:
         """LaTeX of the printed form, tagged with the paper's equation number."""
         body = latex(self.printed)

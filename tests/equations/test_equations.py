@@ -50,7 +50,7 @@ def test_eq2_is_eq1_at_teale_minimum():
 def test_oilfield_constants_are_exact_fractions():
     ROP, N_m, T = sym("ROP"), sym("N_m"), sym("T")
     assert get(3).printed.rhs == ROP / (60 * N_m)
-    assert get(3).alternates[0][0].rhs == ROP / (5 * N_m)
+    assert get(3).alternate.rhs == ROP / (5 * N_m)
     assert get(4).printed.rhs / (T * N_m) == 2 * sp.pi / 33000
     assert exact(1 / 33000) == sp.Rational(1, 33000)
     with pytest.raises(ValueError, match="not a simple fraction"):

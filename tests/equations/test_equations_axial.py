@@ -46,7 +46,7 @@ def test_a_wrong_transcription_is_caught():
 def test_beta_and_m_forms_agree():
     beta, m = sym("beta"), sym("m")
     for n in (5, 6, 7, 9):
-        in_beta = get(n).alternates[0][0].rhs
+        in_beta = get(n).alternate.rhs
         assert sp.simplify(in_beta.subs(beta, sp.pi / m) - get(n).coherent.rhs) == 0
 
 

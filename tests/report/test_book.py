@@ -1,42 +1,108 @@
-"""The built HTML report: the pages exist, equations carry the paper's numbers, no network needed."""
+"""The built HTML report: pages, numbered sections, captioned figures, labelled equations, references that
+resolve, summaries that fit the page, no network needed."""
 
+import html
 import re
+from pathlib import Path
+
+import pytest
+
+CHAPTERS = {1: "chapters/01_requirements.html", 2: "chapters/02_reference_pdm.html",
+            3: "chapters/03_piston_motors.html"}
+EQUATIONS = {1: [1, 2, 3, 4], 2: [], 3: list(range(5, 16))}
+FIGURES = {1: 1, 2: 3, 3: 8}
+PAGES = ("intro.html", *CHAPTERS.values(), "chapters/nomenclature.html", "chapters/bibliography.html")
+
+
+def page(book_html: Path, name: str) -> str:
+    return (book_html / name).read_text(encoding="utf-8")
+
+
+def outputs(text: str) -> list[str]:
+    """The printed lines of the cell outputs of a page."""
+    lines = []
+    for block in re.findall(r'<div class="cell_output docutils container">(.*?)\n</div>\n</div>', text, re.S):
+        for pre in re.findall(r"<pre>(.*?)</pre>", block, re.S):
+            lines += html.unescape(re.sub(r"<[^>]+>", "", pre)).splitlines()
+    return lines
 
 
 def test_pages_exist(book_html):
-    for page in ("intro.html", "chapters/01_requirements.html", "chapters/02_reference_pdm.html",
-                 "chapters/03_piston_motors.html", "chapters/nomenclature.html", "chapters/bibliography.html"):
-        assert (book_html / page).is_file(), page
+    for name in PAGES:
+        assert (book_html / name).is_file(), name
 
 
-def test_equation_numbers_match_the_paper(book_html):
-    html = (book_html / "chapters/01_requirements.html").read_text(encoding="utf-8")
-    tags = [int(t) for t in re.findall(r"\\tag\{(\d+)\}", html)]
-    assert tags == [1, 2, 3, 4]
+@pytest.mark.parametrize("chapter", CHAPTERS)
+def test_sections_are_numbered_within_the_chapter(book_html, chapter):
+    text = page(book_html, CHAPTERS[chapter])
+    numbers = re.findall(r'<h2><span class="section-number">([\d.]+) </span>', text)
+    assert numbers and all(n.startswith(f"{chapter}.") for n in numbers), numbers
+    assert numbers == [f"{chapter}.{i}." for i in range(1, len(numbers) + 1)]
+    assert "Paper section" in text  # the paper's own section in the subtitle
 
 
-def test_axial_equation_numbers_match_the_paper(book_html):
-    html = (book_html / "chapters/03_piston_motors.html").read_text(encoding="utf-8")
-    tags = sorted({int(t) for t in re.findall(r"\\tag\{(\d+)\}", html)})
-    assert tags == list(range(5, 16))
+@pytest.mark.parametrize("chapter", CHAPTERS)
+def test_equations_carry_the_papers_numbers_and_labels(book_html, chapter):
+    text = page(book_html, CHAPTERS[chapter])
+    for n in EQUATIONS[chapter]:
+        # The target sits on the displayed equation, tagged with the paper's number.
+        m = re.search(rf'id="eq-{n}"(.*?)</div>', text, re.S)
+        assert m and rf"\tag{{{n}}}" in m.group(1), f"eq-{n}"
+    assert sorted({int(t) for t in re.findall(r"\\tag\{(\d+)\}", text)}) == EQUATIONS[chapter]
 
 
-def test_figure_and_summary_rendered(book_html):
-    html = (book_html / "chapters/01_requirements.html").read_text(encoding="utf-8")
-    assert html.count("<img") >= 1
-    assert "Figure 1 summary" in html
-    assert "Teale" in html  # a resolved citation, not a bare key
+@pytest.mark.parametrize("chapter", CHAPTERS)
+def test_every_figure_is_captioned_labelled_and_referenced(book_html, chapter):
+    text = page(book_html, CHAPTERS[chapter])
+    figures = re.findall(r'<figure class="align-default" id="(fig-[\w-]+)">(.*?)</figure>', text, re.S)
+    assert len(figures) == FIGURES[chapter]
+    for name, body in figures:
+        assert "<img" in body, name
+        caption = re.search(r"<figcaption>(.*?)</figcaption>", body, re.S)
+        assert caption, name
+        words = re.sub(r"<[^>]+>", "", caption.group(1))
+        assert re.search(rf"Fig\. {chapter}\.\d+", words), name
+        assert re.search(r"paper[’']s (Figure|Figures) \d+|Not a figure of the paper", words), (name, words[:80])
+        assert f'href="#{name}"' in text, f"{name} is not referenced from the prose"
+    # Every plotted image of the page is one of the captioned figures.
+    assert text.count("<img") == len(figures)
 
 
-def test_pdm_chapter_has_figures_2_and_3(book_html):
-    html = (book_html / "chapters/02_reference_pdm.html").read_text(encoding="utf-8")
-    assert html.count("<img") >= 3
-    assert "Figure 2 summary" in html and "calibrated mechanical efficiency" in html
+@pytest.mark.parametrize("name", PAGES)
+def test_every_internal_reference_resolves(book_html, name):
+    text = page(book_html, name)
+    here = book_html / name
+    for target, fragment in re.findall(r'href="([^"#:]*)#([^"]+)"', text):
+        other = here if not target else (here.parent / target).resolve()
+        assert other.is_file(), f"{name}: link to missing {target}"
+        ids = set(re.findall(r'id="([^"]+)"', other.read_text(encoding="utf-8")))
+        assert fragment in ids, f"{name}: #{fragment} not found in {other.name}"
+
+
+@pytest.mark.parametrize("name", CHAPTERS.values())
+def test_printed_tables_fit_the_page(book_html, name):
+    # Column-aligned text (runs of spaces between fields) cannot wrap; wider tables are Markdown tables.
+    printed = outputs(page(book_html, name))
+    assert len(printed) > 10, "no printed output found: the parser is broken"
+    tabular = [line for line in printed if len(re.findall(r"\S {2,}\S", line)) >= 2]
+    wide = [line for line in tabular if len(line) > 90]
+    assert not wide, wide
+    assert "outputs.css" in page(book_html, name)  # other lines wrap at the page width
+
+
+def test_summaries_and_citations_rendered(book_html):
+    text = page(book_html, CHAPTERS[1])
+    assert "Figure 1 summary" in text and "Teale" in text  # a resolved citation, not a bare key
+    text = page(book_html, CHAPTERS[2])
+    assert "Figure 2 summary" in text and "calibrated mechanical efficiency" in text
+    text = page(book_html, CHAPTERS[3])
+    assert "axial modules needed: 6" in text and "89400 psi" in text and "6.2 in" in text
+    assert "<table" in text and "Housing summary" in text
 
 
 def test_no_resource_loaded_from_the_network(book_html):
     pattern = re.compile(r"<(script|link|img)\b[^>]*\b(src|href)=\"(https?:)?//", re.I)
-    for page in book_html.rglob("*.html"):
-        offenders = pattern.findall(page.read_text(encoding="utf-8"))
-        assert not offenders, f"{page} loads {offenders}"
+    for p in book_html.rglob("*.html"):
+        offenders = pattern.findall(p.read_text(encoding="utf-8"))
+        assert not offenders, f"{p} loads {offenders}"
     assert (book_html / "mathjax" / "tex-chtml.js").is_file()

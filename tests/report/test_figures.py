@@ -1,0 +1,105 @@
+"""The figures draw what the models computed: each is drawn with Agg (tests/conftest.py) and its data read back."""
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pytest
+
+from pmcalc import Q_, cam_design, pdm
+from pmcalc import requirements as req
+from pmcalc.axial_module import Motor, design, design_module, phasing_study
+from pmcalc.core.data import load_pdm_survey, rocks
+from pmcalc.housing import Entry, housing_comparison
+from pmcalc.pdm_capability import survey_points
+from pmcalc.report.figures import cam as cf
+from pmcalc.report.figures import nomograph as nm
+from pmcalc.report.figures import pdm as pf
+from pmcalc.report.figures import torque as tf
+from pmcalc.swashplate import design_motor, ripple_sweep
+
+DP, SPEED = Q_(600, "psi"), Q_(200, "rpm")
+
+
+@pytest.fixture(autouse=True)
+def close_figures():
+    yield
+    plt.close("all")
+
+
+@pytest.fixture(scope="module")
+def module():
+    return design_module()
+
+
+def lines(ax):
+    return {line.get_label(): (line.get_xdata(), line.get_ydata()) for line in ax.get_lines()}
+
+
+def test_swash_figure_plots_the_model(module):
+    motor = design_motor()
+    sweep = ripple_sweep(motor, tf.PISTON_COUNTS, Q_(3000, "psi"))
+    fig = tf.draw_swash(motor, Q_(3000, "psi"), sweep)
+    ax, bx = fig.axes
+    x, y = lines(ax)["7 pistons (sum)"]
+    assert y == pytest.approx(motor.torque(Q_(x, "deg"), Q_(3000, "psi")).to("in*lbf").m)
+    heights = [p.get_height() for p in bx.patches]
+    assert heights == pytest.approx([100 * r for r in sweep.ripple])
+    assert "Figure 4b summary" in tf.swash_summary(motor, [Q_(3000, "psi")], sweep)
+
+
+def test_housing_figure_plots_the_comparison(module):
+    d = design()
+    need = req.bit_torque(d["bit_diameter"].value, rocks()["hard_end"].ucs, d["depth_of_cut"].value)
+    c = housing_comparison(Entry("requirement", "", need), module, design_motor(), pdm.load("288-56-3"), DP,
+                           Q_(3000, "psi"), Q_(2, "in"), SPEED)
+    fig = tf.draw_housing(c)
+    widths = [p.get_width() for p in fig.axes[0].patches][::-1]
+    assert widths == pytest.approx([e.torque.to("ft*lbf").m for e in (c.requirement, *c.entries)])
+    table = tf.housing_table(c).data
+    assert table.startswith("**Housing summary**") and "| axial module x 6 " in table and "104 %" in table
+
+
+def test_preferred_ratio_figure_plots_the_study(module):
+    study = cam_design.ratio_study(0.05)
+    fig = cf.draw_preferred_ratio(study, module.cam)
+    plotted = lines(fig.axes[2])
+    x, y = plotted["harmonic (eq. 5), m = 2"]
+    assert x == pytest.approx(study[("harmonic", 2)].ratios) and y == pytest.approx(study[("harmonic", 2)].efficiency)
+    (design_point,) = [v for k, v in lines(fig.axes[0]).items() if k == "design"]
+    assert design_point[1][0] == pytest.approx(np.degrees(np.arctan(1.5)))
+
+
+def test_module_and_motor_figures_plot_the_model(module):
+    fig = tf.draw_module(module, DP, SPEED, Q_(1500, "rpm"))
+    x, y = lines(fig.axes[1])["ideal: no friction, no inertia"]
+    assert y == pytest.approx(module.torque(Q_(x, "deg"), DP, Q_(0, "rpm"), 0.0).to("ft*lbf").m)
+    fig = tf.draw_phased_motors(module, DP, SPEED, 0.15)
+    x, y = lines(fig.axes[0])["3"]
+    assert y == pytest.approx(Motor(module, 3).torque(Q_(x, "deg"), DP, SPEED).to("ft*lbf").m)
+    table = tf.phasing_table(phasing_study(module, DP, SPEED, (1, 2), (0.05,))).data
+    assert "no (7.6 deg)" in table and "| 2 " in table
+
+
+def test_cam_law_summary_is_a_table_of_the_model(module):
+    table = cf.laws_summary(module.cam.stroke, module.cam.radius, 2, SPEED).data
+    # Harmonic: peak v = m S / 2 = 1.3125 in/rad, peak a = m^2 S / 2 = 2.625 in/rad^2.
+    assert "| harmonic (eq. 5) | 1.312 " in table and "| 2.625 " in table
+
+
+def test_pdm_figures_plot_the_model():
+    motor = pdm.load("288-56-3")
+    fig = pf.draw_pdm(motor)
+    torque_axis = fig.axes[2]  # the twin axis of panel (a)
+    x, y = torque_axis.get_lines()[0].get_data()
+    assert y == pytest.approx(motor.torque(Q_(x, "psi")).to("ft*lbf").m)
+    points = survey_points(load_pdm_survey(), pdm.motors())
+    fig = pf.draw_survey(points, [rocks()["hard_end"]], Q_([1.2, 1.65], ""), Q_(0.1, "in/rev"), Q_(150, "rpm"))
+    markers = [line.get_ydata()[0] for line in fig.axes[0].get_lines()]
+    assert points[0].operating_torque.to("ft*lbf").m in markers
+
+
+def test_nomograph_plots_the_requirement():
+    inputs = nm.Inputs.from_data()
+    fig, axes, _ = nm.draw(inputs)
+    rock = inputs.rocks[0]
+    x, y = axes[0, 0].get_lines()[0].get_data()
+    assert y == pytest.approx(req.rock_bit_parameter(Q_(x, "in"), rock.ucs).to(nm.K_UNIT).m)
