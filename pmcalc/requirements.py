@@ -22,9 +22,8 @@ import numpy as np
 import pint
 import sympy as sp
 
-from .core.quantities import arg, result
+from .core.quantities import arg, number, result
 from .core.symbols import info
-from .core.units import require_range
 from .equations import numeric
 from .equations.registry import NumericForm
 from .equations.requirements import rock_bit_parameter as _rbp_expr
@@ -38,13 +37,8 @@ __all__ = [
 ]
 
 
-def _factor(factor) -> float:
-    if isinstance(factor, pint.Quantity):
-        factor = factor.to("dimensionless").magnitude
-    meta = info("k_r")
-    x = require_range(np.asarray(factor, dtype=float), "factor", "", meta.low, meta.high,
-                      meta.low_inclusive, meta.high_inclusive)
-    return x
+def _factor(factor):
+    return number(factor, "factor", "k_r")
 
 
 def bit_torque_si(d_b, epsilon, delta, factor=1.0):

@@ -89,13 +89,28 @@ def count(value, name: str, meaning: str = "") -> int:
     return int(value)
 
 
+def number(value, name: str, key: str, **narrow):
+    """A dimensionless argument of symbol ``key`` (a plain number or a dimensionless quantity) as floats,
+    inside the symbol's range (narrowed as in :func:`arg`).
+
+    >>> float(number(1.5, "factor", "k_r"))
+    1.5
+    """
+    if isinstance(value, pint.Quantity):
+        value = value.to("dimensionless").magnitude
+    meta = info(key)
+    bounds = dict(low=meta.low, high=meta.high, low_inclusive=meta.low_inclusive,
+                  high_inclusive=meta.high_inclusive)
+    bounds.update({k: v for k, v in narrow.items() if v is not None})
+    return require_range(np.asarray(value, dtype=float), name, "", bounds["low"], bounds["high"],
+                         bounds["low_inclusive"], bounds["high_inclusive"])
+
+
 def friction(value, name: str = "friction"):
     """A friction coefficient mu (a number or a dimensionless quantity) as floats in [0, 1).
 
     >>> float(friction(0.05))
     0.05
     """
-    if isinstance(value, pint.Quantity):
-        value = value.to("dimensionless").magnitude
-    meta = info("mu")
-    return require_range(np.asarray(value, dtype=float), name, "", meta.low, meta.high, True, False)
+    # mu = 1 would put the friction angle at 45 deg, where eq. (15) wedges at every useful angle.
+    return number(value, name, "mu", high_inclusive=False)

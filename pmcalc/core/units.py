@@ -19,6 +19,7 @@ bare length or ``Hz``, which would be silently off by 2*pi.
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 
 import numpy as np
 import pint
@@ -47,6 +48,7 @@ _LABELS = {
 }
 
 
+@lru_cache(maxsize=512)
 def angle_exponent(unit) -> int:
     """Power of the angle (radian) in ``unit``: -1 for in/rev, +1 for rpm, 0 for in.
 
