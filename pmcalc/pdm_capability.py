@@ -86,10 +86,7 @@ def capability_table(motor: PDM, bit_diameters, rocks, max_depth_of_cut, *, fact
 def largest_bit(motor: PDM, ucs, depth_of_cut, *, limit=None, factor=1.0):
     """The largest bit the motor turns at ``depth_of_cut`` in ``ucs`` rock: T(limit) = k_r d^2 eps delta / 8."""
     limit = motor.operating_differential_pressure if limit is None else limit
-    t = motor.torque(limit)
-    # Torque grows with d^2 (eq. 2): scale a 1 in bit's requirement.
-    t1 = req.bit_torque(Q_(1.0, "in"), ucs, depth_of_cut, factor=factor)
-    return Q_(float(np.sqrt((t / t1).to("dimensionless").m)), "in")
+    return req.largest_bit(motor.torque(limit), ucs, depth_of_cut, factor=factor).to("in")
 
 
 @dataclass(frozen=True)

@@ -30,7 +30,8 @@ from .equations.requirements import rock_bit_parameter as _rbp_expr
 from .equations.requirements import torque_from_parameter as _torque_from_k_eq
 
 __all__ = [
-    "Requirement", "bit_torque", "bit_torque_si", "depth_of_cut", "depth_of_cut_si", "motor_power",
+    "Requirement", "bit_torque", "bit_torque_si", "depth_of_cut", "depth_of_cut_si", "largest_bit", "largest_bit_si",
+    "motor_power",
     "motor_power_si", "rate_of_penetration", "rate_of_penetration_si", "requirement", "rock_bit_parameter",
     "rock_bit_parameter_si", "specific_energy", "specific_energy_si", "torque_from_parameter",
     "torque_from_parameter_si",
@@ -321,6 +322,41 @@ def specific_energy(torque, bit_diameter, depth_of_cut):
     d = arg(bit_diameter, "bit_diameter", "d_b")
     delta = arg(depth_of_cut, "depth_of_cut", "delta")
     return result(specific_energy_si(t, d, delta), "E_s")
+
+
+def largest_bit_si(T, epsilon, delta, factor=1.0):
+    """Eq. (2) solved for the bit diameter on SI floats: the largest bit a torque T turns (m)."""
+    return numeric(2, "d_b")(T=T / factor, epsilon=epsilon, delta=delta)
+
+
+def largest_bit(torque, ucs, depth_of_cut, *, factor=1.0):
+    r"""The largest drag bit a torque turns in a rock at a depth of cut: eq. (2) solved for the diameter.
+
+    .. math:: d_b = \sqrt{\frac{8 T}{k_r \varepsilon \delta}}
+
+    Parameters
+    ----------
+    torque : Quantity, torque, > 0
+    ucs : Quantity, pressure, > 0
+    depth_of_cut : Quantity, length per revolution, > 0
+    factor : float >= 1, keyword only
+
+    Returns
+    -------
+    Quantity in in
+
+    Examples
+    --------
+    35200 in*lbf turns an 8 in bit in 44 ksi rock at 0.1 in/rev:
+
+    >>> from pmcalc import Q_
+    >>> round(largest_bit(Q_(35200, "in*lbf"), Q_(44, "ksi"), Q_(0.1, "in/rev")).to("in").m, 9)
+    8.0
+    """
+    t = arg(torque, "torque", "T", low=0.0)
+    eps = arg(ucs, "ucs", "epsilon")
+    delta = arg(depth_of_cut, "depth_of_cut", "delta")
+    return result(largest_bit_si(t, eps, delta, _factor(factor)), "d_b")
 
 
 @dataclass(frozen=True)

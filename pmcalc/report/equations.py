@@ -53,3 +53,9 @@ def glue_equation(number: int) -> None:
 def equation_block(*numbers: int) -> str:
     """The MyST that places the glued equations ``numbers`` with their targets (what a chapter's cell holds)."""
     return "\n\n".join(f"(eq-{n})=\n```{{glue:math}} eq-{n}\n```" for n in numbers)
+
+
+def steps(title: str, derivation) -> Markdown:
+    """Derivation steps (:class:`pmcalc.equations.registry.Step`) as a numbered list, each result as math."""
+    rows = [f"{i}. {step.text}:\n\n   $$ {latex(step.expr)} $$\n" for i, step in enumerate(derivation, start=1)]
+    return Markdown(f"**{title}**\n\n" + "\n".join(rows))
