@@ -47,7 +47,7 @@ from .core.quantities import angle, arg, count, result, speed
 from .core.quantities import friction as friction_coefficient
 from .core.units import Q_, sigfig
 from .equations import relation
-from .equations.axial import displacement_relation, mean_torque_relation
+from .equations.axial import annulus_area, displacement_relation, mean_torque_relation
 from .kinematics import LAWS, CamLaw, cam
 
 __all__ = ["AxialModule", "Motor", "PhasingRow", "StartUp", "TorqueStats", "design", "design_module",
@@ -94,7 +94,7 @@ class TorqueStats:
         # Rounding residues (|T| < 1e-9 of the peak) are zeros: they would print as -7.7e-14.
         t = np.where(np.abs(t) < 1e-9 * np.abs(t).max(), 0.0, t)
         mean = float(t.mean()) if mean_si is None else mean_si
-        return cls(mean=result(mean, "T_r"), minimum=result(t.min(), "T_r"), maximum=result(t.max(), "T_r"),
+        return cls(mean=result(mean, "T_bar"), minimum=result(t.min(), "T_r"), maximum=result(t.max(), "T_r"),
                    absorbing=Q_(np.count_nonzero(t < 0) * 360.0 / t.size, "deg"))
 
 
@@ -128,7 +128,7 @@ class AxialModule:
         """A module whose annular piston fills the liner bore around the rotor."""
         bore = arg(liner_bore, "liner_bore", "d_l")
         rotor = arg(rotor_diameter, "rotor_diameter", "d_r", high=float(bore))
-        area = Q_(math.pi / 4 * (bore**2 - rotor**2), "m**2").to("in**2")
+        area = result(relation(annulus_area, "A_p")(d_l=bore, d_r=rotor), "A_p")
         return cls(cam, area, piston_mass, friction)
 
     @classmethod
@@ -188,6 +188,10 @@ class AxialModule:
     def ideal_mean_torque(self, differential_pressure):
         """dp D / (2 pi): the mean torque without friction or inertia (ft*lbf)."""
         return result(self.ideal_mean_torque_si(differential_pressure_si(differential_pressure)), "T_bar")
+
+    def pressure_force(self, differential_pressure):
+        """dp A_p: the pressure force on a land (lbf)."""
+        return result(differential_pressure_si(differential_pressure) * self.piston_area_si, "F_A")
 
     def ideal_flow(self, rotary_speed):
         """D N: the flow the module swallows at a speed, without leakage (gpm)."""

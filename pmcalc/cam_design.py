@@ -20,7 +20,7 @@ from functools import cache
 import numpy as np
 
 from .axial_module import AxialModule
-from .core.quantities import count
+from .core.quantities import count, number
 from .core.quantities import friction as friction_coefficient
 from .core.units import Q_
 from .kinematics import LAWS, cam
@@ -88,7 +88,7 @@ def ratio_sweep(law: str, harmonics: int, friction, ratios=RATIOS) -> RatioSweep
         raise ValueError(f"law = {law!r} is not a cam law; valid: {', '.join(LAWS)}")
     m = count(harmonics, "harmonics")
     mu = float(friction_coefficient(friction))
-    return _sweep(law, m, mu, tuple(float(x) for x in ratios))
+    return _sweep(law, m, mu, tuple(float(x) for x in np.atleast_1d(number(ratios, "ratios", "S_r"))))
 
 
 def preferred_ratio(law: str, harmonics: int, friction, ratios=RATIOS) -> PreferredRatio:

@@ -40,9 +40,9 @@ from .core.units import Q_
 from .equations import numeric
 
 __all__ = [
-    "check_wedge", "drive_efficiency", "friction_angle", "harmonic_drive_torque", "normal_force", "normal_si",
-    "piston_reaction", "piston_reaction_si", "self_locking", "tangential_force", "tangential_si", "torque_si",
-    "wedged",
+    "best_pressure_angle", "check_wedge", "drive_efficiency", "friction_angle", "harmonic_drive_torque",
+    "normal_force", "normal_si", "piston_reaction", "piston_reaction_si", "self_locking", "tangential_force",
+    "tangential_si", "torque_si", "wedged",
 ]
 
 _RIGHT = math.pi / 2
@@ -298,3 +298,12 @@ def drive_efficiency(pressure_angle, friction):
     mu = friction_coefficient(friction)
     with np.errstate(divide="ignore", invalid="ignore"):
         return np.where(phi > 0, tangential_si(1.0, phi, mu) / np.tan(np.where(phi > 0, phi, 1.0)), -np.inf)
+
+
+def best_pressure_angle(friction):
+    """45 deg + lambda/2: the pressure angle of the drive's best efficiency (the power screw's optimum).
+
+    >>> round(float(best_pressure_angle(0.1).to("deg").m), 3)
+    47.855
+    """
+    return Q_(math.pi / 4 + np.arctan(friction_coefficient(friction)) / 2, "rad").to("deg")

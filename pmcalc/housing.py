@@ -8,8 +8,8 @@ These functions size motors to a required torque:
 - :func:`modules_needed`: how many axial modules of a given mean torque meet it;
 - :func:`pressure_needed`: the differential pressure at which a displacement meets it,
   the ideal mean torque dp D / (2 pi) solved for dp (:func:`pmcalc.equations.axial.mean_torque_relation`);
-- :func:`scaled_size`: a size scaled by the cube root of the torque ratio (every length scaled,
-  the displacement as the cube);
+- :func:`scaled_barrel`: a barrel diameter scaled by the cube root of the torque ratio (every
+  length scaled, the displacement as the cube);
 - :func:`housing_comparison`: the requirement, the reference PDM, the swash-plate motor and
   the axial modules side by side, with those three answers.
 """
@@ -22,14 +22,14 @@ from dataclasses import dataclass
 import pint
 
 from .axial_module import AxialModule
-from .core.quantities import arg, result
+from .core.quantities import arg, count, result
 from .core.units import sigfig
 from .equations import relation
 from .equations.axial import mean_torque_relation
 from .pdm import PDM
 from .swashplate import SwashPlateMotor
 
-__all__ = ["Entry", "HousingComparison", "housing_comparison", "modules_needed", "pressure_needed", "scaled_size"]
+__all__ = ["Entry", "HousingComparison", "housing_comparison", "modules_needed", "pressure_needed", "scaled_barrel"]
 
 
 def modules_needed(required_torque, module_torque) -> int:
@@ -56,17 +56,18 @@ def pressure_needed(required_torque, displacement):
     return result(relation(mean_torque_relation, "p_1")(T_bar=need, D_p=d, p_2=0.0), "Delta_p_m")
 
 
-def scaled_size(size, required_torque, available_torque):
-    """``size`` times (required / available)^(1/3): the size whose torque, at the same pressure, is the
-    required one when every length scales (torque scales as the displacement, the cube of the size).
+def scaled_barrel(barrel_diameter, required_torque, available_torque):
+    """The barrel diameter times (required / available)^(1/3): the barrel whose motor gives the required torque
+    at the same pressure when every length scales (torque scales as the displacement, the cube of the size).
 
     >>> from pmcalc import Q_
-    >>> scaled_size(Q_(2, "in"), Q_(8, "ft*lbf"), Q_(1, "ft*lbf")).to("in")
+    >>> scaled_barrel(Q_(2, "in"), Q_(8, "ft*lbf"), Q_(1, "ft*lbf")).to("in")
     <Quantity(4.0, 'inch')>
     """
+    d = float(arg(barrel_diameter, "barrel_diameter", "d_s"))
     need = float(arg(required_torque, "required_torque", "T"))
     have = float(arg(available_torque, "available_torque", "T_r", low=0.0))
-    return size * (need / have) ** (1 / 3)
+    return result(d * (need / have) ** (1 / 3), "d_s")
 
 
 @dataclass(frozen=True)
@@ -105,19 +106,22 @@ def housing_comparison(requirement: Entry, module: AxialModule, swash: SwashPlat
     barrel diameter, scaled to the one that meets the requirement at the rating.
     """
     dp = differential_pressure
-    psi = f"at {sigfig(dp.to('psi').m)} psi"
+    at = {name: result(arg(q, name, "Delta_p_m"), "Delta_p_m")
+          for name, q in (("differential_pressure", dp), ("swash_rating", swash_rating))}
+    shown = count(modules_shown, "modules_shown")
+    psi = f"at {sigfig(at['differential_pressure'].to('psi').m)} psi"
     one = module.mean_torque(dp, rotary_speed)
     n = modules_needed(requirement.torque, one)
     at_rating = swash.stats(swash_rating).mean
     entries = (
         Entry(f"PDM {pdm_motor.name}", psi, pdm_motor.torque(dp, extrapolate=True)),
         Entry(f"swash plate, {swash.pistons} pistons", psi, swash.stats(dp).mean),
-        Entry(f"swash plate, {swash.pistons} pistons", f"at {sigfig(swash_rating.to('psi').m)} psi", at_rating),
+        Entry(f"swash plate, {swash.pistons} pistons", f"at {sigfig(at['swash_rating'].to('psi').m)} psi", at_rating),
         Entry("axial module x 1", f"{psi}, mu = {sigfig(module.friction)}", one),
-        Entry(f"axial module x {modules_shown}", psi, modules_shown * one),
+        Entry(f"axial module x {shown}", psi, shown * one),
         Entry(f"axial module x {n}", "to meet the requirement", n * one),
     )
     return HousingComparison(
         requirement=requirement, entries=entries, module_torque=one, modules_needed=n,
         swash_pressure_needed=pressure_needed(requirement.torque, swash.displacement),
-        swash_barrel_needed=scaled_size(swash_barrel, requirement.torque, at_rating))
+        swash_barrel_needed=scaled_barrel(swash_barrel, requirement.torque, at_rating))

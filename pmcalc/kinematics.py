@@ -41,7 +41,7 @@ from .core.quantities import angle, arg, count, speed
 from .core.symbols import sym
 from .core.units import Q_
 from .equations import numeric
-from .equations.axial import LAWS, law_kinematics, pressure_angle_relation, rise_law
+from .equations.axial import LAWS, law_kinematics, pressure_angle_relation
 from .equations.registry import NumericForm
 
 __all__ = ["CamLaw", "CycloidalCam", "HarmonicCam", "PolynomialCam", "cam"]
@@ -66,15 +66,41 @@ class CamLaw:
     title = ""
 
     def __init__(self, stroke, radius, harmonics):
-        self.stroke_si = float(arg(stroke, "stroke", "S"))
-        self.radius_si = float(arg(radius, "radius", "r"))
-        self.harmonics = harmonics_count(harmonics)
+        # Validated once and read-only: the module and motor models cache what they derive from them.
+        self._stroke_si = float(arg(stroke, "stroke", "S"))
+        self._radius_si = float(arg(radius, "radius", "r"))
+        self._harmonics = harmonics_count(harmonics)
 
     def __repr__(self):
         return (f"{type(self).__name__}(stroke={self.stroke:~.4g}, radius={self.radius:~.4g}, "
                 f"harmonics={self.harmonics})")
 
     # -- parameters ---------------------------------------------------------------------------
+    @property
+    def stroke_si(self) -> float:
+        """S (m)."""
+        return self._stroke_si
+
+    @property
+    def radius_si(self) -> float:
+        """r (m)."""
+        return self._radius_si
+
+    @property
+    def harmonics(self) -> int:
+        """m, the rise-return cycles per revolution."""
+        return self._harmonics
+
+    @property
+    def strokes_per_revolution(self) -> int:
+        """2 m: a rise and a return per harmonic."""
+        return 2 * self._harmonics
+
+    @property
+    def travel_per_revolution(self):
+        """2 m S: the piston's travel in one revolution (in)."""
+        return Q_(2 * self._harmonics * self._stroke_si, "m").to("in")
+
     @property
     def stroke(self):
         """S (in)."""
@@ -159,6 +185,14 @@ class CamLaw:
     def peak_velocity(self):
         """The largest |dz/dtheta| (in/rad)."""
         return Q_(self.peak_velocity_si(), "m/rad").to("in/rad")
+
+    def peak_velocity_in_time(self, rotary_speed):
+        """The largest |dz/dt| at a constant rotary speed (in/s)."""
+        return Q_(self.peak_velocity_si() * speed(rotary_speed), "m/s").to("in/s")
+
+    def peak_acceleration_in_time(self, rotary_speed):
+        """The largest |d2z/dt2| at a constant rotary speed (in/s**2)."""
+        return Q_(self.peak_acceleration_si() * speed(rotary_speed) ** 2, "m/s**2").to("in/s**2")
 
     @property
     def peak_acceleration(self):
@@ -291,8 +325,3 @@ def _phi_form() -> NumericForm:
 def law_title(law: str) -> str:
     """The display name of a law."""
     return _CLASSES[law].title
-
-
-def rise_law_expr(law: str) -> sp.Expr:
-    """The normalised rise f(u) of ``law`` (sympy), for display."""
-    return rise_law(law)[0]

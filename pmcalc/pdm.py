@@ -169,9 +169,9 @@ def calibrate_efficiency(displacement, points) -> float:
 
     Least squares through the origin: eta_m = 2 pi sum(T dp) / (D sum(dp^2)).
     """
-    d = displacement.to("m**3/rev").m
-    dp = np.array([p.to("Pa").m for p, _ in points])
-    t = np.array([t.to("N*m").m for _, t in points])
+    d = float(arg(displacement, "displacement", "D_m"))
+    dp = np.array([float(arg(p, "differential_pressure", "Delta_p_m")) for p, _ in points])
+    t = np.array([float(arg(t, "torque", "T")) for _, t in points])
     eta = 2 * np.pi * float(np.sum(t * dp)) / (d * float(np.sum(dp * dp)))
     if not 0 < eta <= 1:
         raise DataError(f"calibrated mechanical efficiency {eta:.3f} is outside (0, 1]: the assumed "

@@ -22,6 +22,7 @@ import pint
 
 from . import requirements as req
 from .core.data import SurveyMotor
+from .core.quantities import arg, number
 from .core.units import Q_, sigfig
 from .pdm import PDM
 
@@ -54,17 +55,21 @@ def capability(motor: PDM, bit_diameter, ucs, max_depth_of_cut, *, limit=None, f
     (0.04705, False)
     """
     limit = motor.operating_differential_pressure if limit is None else limit
+    # Each argument through the boundary, by its own name (a bare "in" is refused: a cut is per revolution).
+    arg(limit, "limit", "Delta_p_m")
+    delta_max = float(arg(max_depth_of_cut, "max_depth_of_cut", "delta"))
+    factor = float(number(factor, "factor", "k_r"))
     k = req.rock_bit_parameter(bit_diameter, ucs)
     t_limit = motor.torque(limit)
     delta_motor = (t_limit / (k * factor)).to("in/rev")
-    delta = Q_(np.minimum(delta_motor.m, max_depth_of_cut.to("in/rev").m), "in/rev")
+    delta_max_in = Q_(delta_max, "m/rev").to("in/rev").m
+    delta = Q_(np.minimum(delta_motor.m, delta_max_in), "in/rev")
     torque = req.torque_from_parameter(k, delta, factor=factor)
     # At the motor's own limit the quotient can exceed the limit by round-off.
     dp = Q_(np.minimum((torque / motor.torque_factor).to("psi").m, limit.to("psi").m), "psi")
     n = motor.speed(motor.flow_max, dp)
     rop = req.rate_of_penetration(delta, n)
-    return Capability(bit_diameter, ucs, limit, delta, dp, rop,
-                      bool(np.all(delta_motor.m >= max_depth_of_cut.to("in/rev").m)))
+    return Capability(bit_diameter, ucs, limit, delta, dp, rop, bool(np.all(delta_motor.m >= delta_max_in)))
 
 
 def capability_table(motor: PDM, bit_diameters, rocks, max_depth_of_cut, *, factor=1.0) -> pd.DataFrame:
@@ -95,7 +100,7 @@ class SurveyPoint:
 
     name: str
     outer_diameter: pint.Quantity
-    operating_torque: pint.Quantity
+    operating_torque: pint.Quantity | None
     stall_torque: pint.Quantity | None
     power: pint.Quantity | None
     power_from: str
@@ -122,8 +127,7 @@ def survey_points(survey: list[SurveyMotor], models: dict[str, PDM]) -> list[Sur
             speed = (m.rev_per_gal * m.flow_max).to("rpm")
             power = req.motor_power(m.operating_torque, speed)
             how = "upper bound: no-slip speed at max flow"
-        points.append(SurveyPoint(m.name, m.outer_diameter, m.operating_torque or m.stall_torque, m.stall_torque,
-                                  power, how))
+        points.append(SurveyPoint(m.name, m.outer_diameter, m.operating_torque, m.stall_torque, power, how))
     return points
 
 
@@ -139,6 +143,10 @@ def requirement_band(motor_od, ratio, ucs, depth_of_cut, speed):
     >>> round(t_lo.to("ft*lbf").m, 1), round(t_hi.to("ft*lbf").m, 1)  # (1.2 * 2.875)^2 44000 0.1 / 96
     (545.5, 1031.4)
     """
-    lo, hi = (motor_od * float(r) for r in np.atleast_1d(ratio.to("dimensionless").m))
+    od = arg(motor_od, "motor_od", "d_m")
+    ratios = np.atleast_1d(number(ratio, "ratio", "k_bm"))
+    if ratios.shape != (2,) or not ratios[0] < ratios[1]:
+        raise ValueError(f"ratio = {ratio!r} must be two increasing bit-to-motor diameter ratios (low, high)")
+    lo, hi = (Q_(od * r, "m") for r in ratios)
     t_lo, t_hi = req.bit_torque(lo, ucs, depth_of_cut), req.bit_torque(hi, ucs, depth_of_cut)
     return t_lo, t_hi, req.motor_power(t_lo, speed), req.motor_power(t_hi, speed)

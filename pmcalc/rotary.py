@@ -163,7 +163,7 @@ class RotaryModule:
                   r_ps=float(arg(self.screw_radius, "screw_radius", "r_ps")),
                   r=float(arg(self.cam_radius, "cam_radius", "r")),
                   n=self.harmonics, n_b=self.blades)
-        set_(self, "_si", si)
+        set_(self, "parameters_si", si)  # the SI core: parameters by symbol key
         set_(self, "stroke_limit_si", limit)
         set_(self, "ring_mass_si", float(arg(self.ring_mass, "ring_mass", "m_p")))
 
@@ -197,8 +197,8 @@ class RotaryModule:
         alpha = probe.stroke_limit_si if stroke is None else float(arg(stroke, "stroke", "alpha"))
         if lead_angle is None:
             s = float(_lambdified(eq.amplitude_for_pressure_angle, "r", "phi", "n")(
-                probe._si["r"], math.atan(pressure_angle_tangent), probe.harmonics))
-            lead_angle = Q_(math.atan(s / (probe._si["r_ps"] * alpha)), "rad").to("deg")
+                probe.parameters_si["r"], math.atan(pressure_angle_tangent), probe.harmonics))
+            lead_angle = Q_(math.atan(s / (probe.parameters_si["r_ps"] * alpha)), "rad").to("deg")
         return cls(stroke=Q_(alpha, "rad").to("deg"), lead_angle=lead_angle, **fields_)
 
     def with_(self, **changes) -> RotaryModule:
@@ -207,7 +207,7 @@ class RotaryModule:
 
     # -- geometry (SI core and quantities) ------------------------------------------------------------
     def _eval(self, builder, *names):
-        return float(_lambdified(builder, *names)(*(self._si[k] for k in names)))
+        return float(_lambdified(builder, *names)(*(self.parameters_si[k] for k in names)))
 
     @property
     def blade_area_si(self) -> float:
@@ -293,7 +293,7 @@ class RotaryModule:
     def ring_module(self) -> AxialModule:
         """The harmonic drive loaded by the ring: an axial module of land area F_A / dp, the ring's mass and
         the harmonic drive's friction (its angle-resolved torque is eqs. 11-15)."""
-        si = self._si
+        si = self.parameters_si
         # F_A = T_RP eta_ps / (r_ps tan(lambda)) = dp n_b A_b r_b eta_ps / (r_ps tan(lambda)).
         area = (self.blades * self.blade_area_si * self.pressure_centroid_si * self.screw_efficiency
                 / (si["r_ps"] * math.tan(si["lambda_ps"])))
@@ -307,7 +307,7 @@ class RotaryModule:
     def flow_at_si(self, th, omega):
         """The flow (m**3/s) the module draws at rotor angles th (rad) turning at omega (rad/s): the ring moves
         at v(theta) omega, the rotary piston at that over r_ps tan(lambda), the chambers grow n_b A_b r_b as fast."""
-        si = self._si
+        si = self.parameters_si
         ring = np.abs(self.cam.velocity_si(th)) * omega
         return self.blades * self.blade_area_si * self.pressure_centroid_si * ring / (si["r_ps"] * math.tan(
             si["lambda_ps"]))
@@ -385,7 +385,7 @@ class RotaryModule:
         return out
 
     def _gain(self, expr) -> float:
-        values = {sym(k): v for k, v in self._si.items()}
+        values = {sym(k): v for k, v in self.parameters_si.items()}
         values[sym("eta_hd")] = self.harmonic_drive_efficiency()
         return float(expr.subs(values))
 

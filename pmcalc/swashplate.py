@@ -22,11 +22,11 @@ import pint
 
 from . import forces
 from .axial_module import GRID, TorqueStats, design
-from .core.quantities import angle, arg, count, result
+from .core.quantities import angle, arg, count, number, result
 from .core.units import Q_
 from .equations import relation
 from .equations.axial import mean_torque_relation
-from .equations.swashplate import displacement_relation, piston_torque_relation, stroke_relation
+from .equations.swashplate import displacement_relation, piston_area, piston_torque_relation, stroke_relation
 from .kinematics import HarmonicCam
 
 __all__ = ["SwashPlateMotor", "design_motor", "piston_torque_relation", "ripple_closed_form", "ripple_sweep"]
@@ -71,6 +71,7 @@ class SwashPlateMotor:
         object.__setattr__(self, "piston_bore_si", float(arg(self.piston_bore, "piston_bore", "d_p")))
         stroke = float(relation(stroke_relation, "S")(R_s=self.pitch_radius_si, alpha_b=self.swash_angle_si))
         object.__setattr__(self, "stroke_si", stroke)
+        object.__setattr__(self, "piston_area_si", float(relation(piston_area, "A_p")(d_p=self.piston_bore_si)))
         object.__setattr__(self, "displacement_si", float(relation(displacement_relation, "D_p")(
             n_p=self.pistons, d_p=self.piston_bore_si, S=stroke)))
         # To a piston the plate is a one-harmonic barrel cam of this stroke at the pitch radius.
@@ -79,7 +80,7 @@ class SwashPlateMotor:
     @property
     def piston_area(self):
         """pi d_p^2 / 4 (in**2)."""
-        return Q_(math.pi / 4 * self.piston_bore_si**2, "m**2").to("in**2")
+        return result(self.piston_area_si, "A_p")
 
     @property
     def stroke(self):
@@ -102,7 +103,7 @@ class SwashPlateMotor:
         offsets = 2 * math.pi * np.arange(self.pistons) / self.pistons
         each = th[None, ...] + offsets.reshape((-1,) + (1,) * th.ndim)
         pressurised = self.cam.stroke_direction(each) > 0
-        force = np.where(pressurised, dp * math.pi / 4 * self.piston_bore_si**2, 0.0)
+        force = np.where(pressurised, dp * self.piston_area_si, 0.0)
         return forces.torque_si(force, self.cam.pressure_angle_si(each), self.pitch_radius_si, 0.0)
 
     def torque_si(self, th, dp):
@@ -130,8 +131,8 @@ class SwashPlateMotor:
 
     def scaled(self, factor: float) -> SwashPlateMotor:
         """The same motor with every length times ``factor`` (displacement times factor**3)."""
-        return SwashPlateMotor(self.pistons, self.pitch_radius * factor, self.piston_bore * factor,
-                               self.swash_angle)
+        k = float(number(factor, "factor", "k_s"))
+        return SwashPlateMotor(self.pistons, self.pitch_radius * k, self.piston_bore * k, self.swash_angle)
 
 
 @dataclass(frozen=True)

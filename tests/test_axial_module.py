@@ -229,3 +229,21 @@ def test_the_boundary_names_the_parameter(module):
         AxialModule.from_geometry(module.cam, Q_(2.25, "in"), Q_(3, "in"), Q_(2, "lb"), 0.05)
     with pytest.raises(TypeError, match="no design value"):
         AxialModule.from_data(strok=Q_(1, "in"))
+
+
+def test_the_chapter_numbers_are_pinned(module):
+    """The numbers chapter 3 prints, to their printed digits: a regression guard on the whole chain."""
+    from pmcalc.axial_module import law_study, phasing_study
+
+    rows = phasing_study(module, DP, Q_(200, "rpm"), (1, 2, 3, 4), (0.05, 0.15))
+    assert [round(r.running.mean.to("ft*lbf").m, 1) for r in rows] == [119.3, 238.5, 357.8, 477.0]
+    assert [round(100 * r.running.ripple, 1) for r in rows] == [163.7, 36.3, 15.7, 8.7]
+    assert [round(r.running.minimum.to("ft*lbf").m, 1) for r in rows] == [-7.0, 181.3, 320.5, 449.3]
+    assert [round(r.start[0.15].minimum.to("ft*lbf").m, 1) for r in rows] == [-20.9, 132.9, 247.5, 352.2]
+    # The absorbing and blocked angles are counts on the 0.1 deg grid: 76 and 228 points.
+    assert rows[0].running.absorbing.to("deg").m == pytest.approx(7.6, abs=1e-9)
+    assert rows[0].start[0.15].blocked.to("deg").m == pytest.approx(22.8, abs=1e-9)
+    laws = law_study(module, DP, Q_(200, "rpm"), (2, 3))
+    assert round(100 * laws["cycloidal"][0].running.ripple, 2) == 4.74
+    assert round(100 * laws["cycloidal"][1].running.ripple, 3) == 0.108
+    assert round(100 * laws["polynomial345"][0].running.ripple, 1) == 16.2

@@ -9,7 +9,7 @@ from pmcalc import Q_, pdm
 from pmcalc import requirements as req
 from pmcalc.axial_module import design, design_module
 from pmcalc.core.data import rocks
-from pmcalc.housing import Entry, housing_comparison, modules_needed, pressure_needed, scaled_size
+from pmcalc.housing import Entry, housing_comparison, modules_needed, pressure_needed, scaled_barrel
 from pmcalc.swashplate import design_motor
 
 # A 3.875 in bit in 44 ksi rock at 0.1 in/rev: 3.875^2 * 44000 * 0.1 / 8 in*lbf.
@@ -46,8 +46,8 @@ def test_pressure_needed_is_2_pi_t_over_d():
         pressure_needed(Q_(1, "ft*lbf"), Q_(1, "in**3"))  # a bare volume is not per revolution
 
 
-def test_scaled_size_is_the_cube_root():
-    assert scaled_size(Q_(2, "in"), Q_(27, "ft*lbf"), Q_(1, "ft*lbf")).to("in").m == pytest.approx(6)
+def test_scaled_barrel_is_the_cube_root():
+    assert scaled_barrel(Q_(2, "in"), Q_(27, "ft*lbf"), Q_(1, "ft*lbf")).to("in").m == pytest.approx(6)
 
 
 def test_comparison_by_hand(comparison):

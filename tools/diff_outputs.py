@@ -27,7 +27,6 @@ def texts(nb: dict) -> list[str]:
 
 
 def main(rev: str = "HEAD") -> int:
-    changed = 0
     for path in sorted(Path("chapters").glob("*.ipynb")):
         try:
             old = json.loads(subprocess.run(["git", "show", f"{rev}:{path}"], capture_output=True, check=True,
@@ -37,7 +36,6 @@ def main(rev: str = "HEAD") -> int:
             continue
         diff = list(difflib.unified_diff(texts(old), texts(json.loads(path.read_text())), str(path), str(path),
                                          lineterm="", n=0))
-        changed += bool(diff)
         print("\n".join(diff) if diff else f"{path}: printed outputs unchanged")
     return 0
 

@@ -152,6 +152,13 @@ _EXTRA = [
     ("d_l", "d_l", "liner bore of an axial module (outer diameter of the annular piston)", "in", "m", "pos", ""),
     ("d_r", "d_r", "rotor diameter through an axial module (inner diameter of the annular piston)", "in", "m",
      "pos", ""),
+    # Sizing and sweeps (chapters 2-3)
+    ("d_m", "d_m", "outer diameter of a motor", "in", "m", "pos", ""),
+    ("k_bm", "k_{bm}", "ratio of a bit's diameter to the motor's outer diameter (the bits a motor serves)", "", "",
+     "pos", ""),
+    ("d_s", "d_s", "barrel diameter of a swash-plate motor", "in", "m", "pos", ""),
+    ("k_s", "k_s", "length scale factor of a motor (every length times k_s)", "", "", "pos", ""),
+    ("S_r", "S/r", "ratio of the stroke to the cam radius", "", "", "pos", ""),
     # The rotary piston module (paper sec. 6): symbols the block diagrams need beyond the paper's list
     ("L_b", "L_b", "axial length of a rotary piston blade", "in", "m", "pos", ""),
     ("t_b", "t_b", "thickness of a rotary piston blade", "in", "m", "pos", ""),

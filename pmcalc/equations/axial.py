@@ -343,3 +343,8 @@ def displacement_relation() -> sp.Eq:
 def mean_torque_relation() -> sp.Eq:
     """T_bar = (p_1 - p_2) D_p / (2 pi): the ideal mean torque, the work of a revolution over 2 pi."""
     return ideal_mean_torque()[1]
+
+
+def annulus_area() -> sp.Eq:
+    """A_p = pi (d_l^2 - d_r^2) / 4: the annular piston between the liner bore and the rotor."""
+    return sp.Eq(sym("A_p"), sp.pi * (sym("d_l") ** 2 - sym("d_r") ** 2) / 4)

@@ -8,6 +8,8 @@ keeps the paper's intent and the slip is listed in :data:`ERRATA`.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import sympy as sp
 
 from ..core.symbols import sym
@@ -80,3 +82,27 @@ ERRATA = [
               "where the load is vertical; for the piston, eq. 12 is along the piston axis and eq. 13 "
               "along the circumference. The caption of Figure 12 itself renames F to F_A and P to F_T."),
 ]
+
+
+@dataclass(frozen=True)
+class PrintedCheck:
+    """The derived forms of an equation against the paper's printed ones: the residues and the verdict."""
+
+    number: int
+    residues: tuple
+    same_subject: bool
+
+    @property
+    def equal(self) -> bool:
+        return self.same_subject and all(r == 0 for r in self.residues)
+
+
+def check(number: int) -> PrintedCheck:
+    """Derived minus printed, simplified by sympy, for the printed form and each alternate of eq. ``number``."""
+    from .registry import get
+
+    eq = get(number)
+    derived = [eq.printed] + [alt for alt, _ in eq.alternates]
+    paper = [printed(number)] + printed_alternates(number)
+    residues = tuple(sp.simplify(d.rhs - p.rhs) for d, p in zip(derived, paper, strict=True))
+    return PrintedCheck(number, residues, all(d.lhs == p.lhs for d, p in zip(derived, paper, strict=True)))

@@ -24,9 +24,14 @@ def stroke_relation() -> sp.Eq:
     return sp.Eq(sym("S"), 2 * sym("R_s") * sp.tan(sym("alpha_b")))
 
 
+def piston_area() -> sp.Eq:
+    """A_p = pi d_p^2 / 4: the area of a piston of bore d_p."""
+    return sp.Eq(sym("A_p"), sp.pi / 4 * sym("d_p") ** 2)
+
+
 def displacement_relation() -> sp.Eq:
     """D_p = n_p (pi/4) d_p^2 S: each single-acting piston sweeps its bore area through S once a revolution."""
-    return sp.Eq(sym("D_p"), sym("n_p") * sp.pi / 4 * sym("d_p") ** 2 * sym("S"))
+    return sp.Eq(sym("D_p"), sym("n_p") * piston_area().rhs * sym("S"))
 
 
 @cache
@@ -51,7 +56,7 @@ def mean_torque() -> sp.Eq:
     """
     theta = sym("theta")
     dp = sym("p_1") - sym("p_2")
-    force = dp * sp.pi / 4 * sym("d_p") ** 2
+    force = dp * piston_area().rhs
     one = piston_torque_relation().rhs.subs(sym("F_A"), force)
     mean = sp.Eq(sym("T_bar"), sp.simplify(sym("n_p") * sp.integrate(one, (theta, 0, sp.pi)) / (2 * sp.pi)))
     ideal = mean_torque_relation().rhs.subs(sym("D_p"), displacement_relation().rhs).subs(

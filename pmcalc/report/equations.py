@@ -7,12 +7,11 @@ stating that the derived form equals the paper's printed one.
 
 from __future__ import annotations
 
-import sympy as sp
 from IPython.display import Markdown, Math
 
 from ..core.symbols import latex
 from ..equations import get
-from ..equations.printed import printed, printed_alternates
+from ..equations.printed import check
 
 
 def equation(number: int) -> Math:
@@ -28,15 +27,11 @@ def derivation(number: int) -> Markdown:
 
 
 def check_printed(number: int) -> str:
-    """A line stating that the derived form minus the paper's printed form simplifies to 0."""
-    eq = get(number)
-    derived = [eq.printed] + [alt for alt, _ in eq.alternates]
-    paper = [printed(number)] + printed_alternates(number)
-    residues = [sp.simplify(d.rhs - p.rhs) for d, p in zip(derived, paper, strict=True)]
-    same_subject = all(d.lhs == p.lhs for d, p in zip(derived, paper, strict=True))
-    status = "equal" if same_subject and all(r == 0 for r in residues) else "DIFFERENT"
-    return (f"eq. ({number}) {status} to the paper's printed form: "
-            f"derived - printed = {', '.join(str(r) for r in residues)}")
+    """A line stating that the derived form minus the paper's printed form simplifies to 0
+    (:func:`pmcalc.equations.printed.check`)."""
+    c = check(number)
+    return (f"eq. ({number}) {'equal' if c.equal else 'DIFFERENT'} to the paper's printed form: "
+            f"derived - printed = {', '.join(str(r) for r in c.residues)}")
 
 
 def glue_equation(number: int) -> None:
@@ -48,11 +43,6 @@ def glue_equation(number: int) -> None:
     from myst_nb import glue
 
     glue(f"eq-{number}", equation(number), display=False)
-
-
-def equation_block(*numbers: int) -> str:
-    """The MyST that places the glued equations ``numbers`` with their targets (what a chapter's cell holds)."""
-    return "\n\n".join(f"(eq-{n})=\n```{{glue:math}} eq-{n}\n```" for n in numbers)
 
 
 def steps(title: str, derivation) -> Markdown:

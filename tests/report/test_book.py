@@ -8,9 +8,9 @@ from pathlib import Path
 import pytest
 
 CHAPTERS = {1: "chapters/01_requirements.html", 2: "chapters/02_reference_pdm.html",
-            3: "chapters/03_piston_motors.html"}
-EQUATIONS = {1: [1, 2, 3, 4], 2: [], 3: list(range(5, 16))}
-FIGURES = {1: 1, 2: 3, 3: 8}
+            3: "chapters/03_piston_motors.html", 4: "chapters/05_rotary_module.html"}
+EQUATIONS = {1: [1, 2, 3, 4], 2: [], 3: list(range(5, 16)), 4: []}
+FIGURES = {1: 1, 2: 3, 3: 8, 4: 5}
 PAGES = ("intro.html", *CHAPTERS.values(), "chapters/nomenclature.html", "chapters/bibliography.html")
 
 
@@ -98,6 +98,8 @@ def test_summaries_and_citations_rendered(book_html):
     text = page(book_html, CHAPTERS[3])
     assert "axial modules needed: 6" in text and "89400 psi" in text and "6.2 in" in text
     assert "<table" in text and "Housing summary" in text
+    text = page(book_html, CHAPTERS[4])
+    assert "Figure 15 summary" in text and "Largest bit each motor turns" in text
 
 
 def test_no_resource_loaded_from_the_network(book_html):

@@ -103,3 +103,72 @@ def test_nomograph_plots_the_requirement():
     rock = inputs.rocks[0]
     x, y = axes[0, 0].get_lines()[0].get_data()
     assert y == pytest.approx(req.rock_bit_parameter(Q_(x, "in"), rock.ucs).to(nm.K_UNIT).m)
+
+
+def test_contact_figure_and_summary_plot_eq_14():
+    from pmcalc import forces
+
+    fig = tf.draw_contact()
+    x, y = lines(fig.axes[0])["mu = 0.1"]
+    assert y == pytest.approx(forces.tangential_force(Q_(1, "lbf"), Q_(x, "deg"), 0.1).to("lbf").m)
+    text = tf.contact_summary()
+    assert "best efficiency at [deg]" in text and "47.9" in text  # 45 + atan(0.1)/2 deg
+
+
+def test_cam_figures_plot_the_laws(module):
+    fig = cf.draw_barrel_cam(module.cam)
+    x, y = fig.axes[0].get_lines()[1].get_data()  # m = 2
+    assert y == pytest.approx(module.cam.displacement(Q_(x, "deg")).to("in").m)
+    fig = cf.draw_laws(module.cam.stroke, module.cam.radius, 2)
+    x, y = lines(fig.axes[3])["harmonic (eq. 5)"]
+    assert y == pytest.approx(module.cam.pressure_angle(Q_(x, "deg")).to("deg").m)
+    summary = cf.barrel_cam_summary(module.cam).splitlines()
+    # m = 2: beta = 90 deg, 4 strokes, phi_max = atan(m S / 2 r) = atan(1.5), travel 4 S = 5.25 in.
+    assert summary[4].split() == ["2", "90", "4", "56.31", "5.25"]
+
+
+def test_module_and_law_tables(module):
+    from pmcalc.axial_module import law_study
+
+    cases = tf.module_cases_table(module, DP, SPEED, Q_(1500, "rpm")).data
+    assert "| friction mu = 0.05 " in cases and "| 0.8946 " in cases and "| 7.6 " in cases
+    laws = tf.law_table(law_study(module, DP, SPEED, (2,))).data
+    assert "mu = 0.05" in laws and "| 4.74 " in laws
+
+
+def test_pdm_overlay_and_summary():
+    motor = pdm.load("288-56-3")
+    fig, axes, _ = nm.draw(nm.Inputs.from_data())
+    arts = pf.overlay(axes, motor)
+    stall = [a for a in arts if getattr(a, "get_label", lambda: "")().endswith("stall: 690 ft·lbf")]
+    assert stall and stall[0].get_ydata()[0] == pytest.approx(690)
+    assert "torque factor 1.15 ft·lbf/psi" in pf.pdm_summary(motor)
+
+
+def test_nomograph_marks_the_point():
+    inputs = nm.Inputs.from_data()
+    fig, axes, _ = nm.draw(inputs)
+    point = req.requirement(Q_(8, "in"), Q_(44, "ksi"), Q_(60, "ft/hr"), Q_(120, "rpm"))
+    arts = nm.mark(axes, point)
+    dots = [a.get_ydata()[0] for a in arts if len(a.get_ydata()) == 1]
+    assert pytest.approx(point.torque.to("ft*lbf").m) in dots and pytest.approx(point.power.to("hp").m) in dots
+
+
+def test_rotary_figures_draw_the_model():
+    from pmcalc.report.figures import rotary as rf
+    from pmcalc.rotary import RotaryModule, configurations
+
+    m = RotaryModule.from_data()
+    fig = rf.draw_module(m, Q_(3, "in"))
+    assert len(fig.axes) == 2
+    fig = rf.draw_block_diagram(m.torque_chain(DP), "dp", "t")
+    texts = [t.get_text() for t in fig.axes[0].texts]
+    assert any("274.9 ft·lbf" in t for t in texts) and any("900 lbf" in t for t in texts)
+    c = configurations(3)
+    fig = rf.draw_speed(c, Q_(120, "gpm"), m)
+    x, y = lines(fig.axes[0])["n = 2, 2 blades"]
+    assert y == pytest.approx(c["n = 2, 2 blades"].speed(Q_(x, "gpm")).to("rpm").m)
+    fig = rf.draw_torque(c, Q_(1500, "psi"), m, DP)
+    x, y = lines(fig.axes[0])["n = 3, 3 blades"]
+    assert y == pytest.approx(c["n = 3, 3 blades"].torque(Q_(x, "psi")).to("ft*lbf").m)
+    assert "274.9" in rf.configurations_table(c, DP, Q_(100, "gpm")).data

@@ -85,7 +85,8 @@ class RequirementsExplorer(Explorer):
             factor=c["factor"].value)
         r = self.result
         delta = r.depth_of_cut.to("in/rev").m
-        flag = " (beyond the 0.1 in/rev drag-bit limit)" if delta > 0.1 else ""
+        limit = self.inputs.max_depth_of_cut.to("in/rev").m
+        flag = f" (beyond the {limit:g} in/rev drag-bit limit)" if delta > limit else ""
         self.readout.value = (
             "<table style='margin-left:2em'>"
             f"<tr><td>d<sup>2</sup>&epsilon;/8</td><td>{r.rock_bit_parameter.to(nm.K_UNIT).m:,.0f}"

@@ -74,8 +74,9 @@ def barrel_cam_summary(design_cam: CamLaw) -> str:
     for m in HARMONICS:
         c = cam(design_cam.law, design_cam.stroke, design_cam.radius, m)
         rows.append({"m": m, "beta [deg]": sigfig(c.rise_angle.to("deg").m),
-                     "strokes/rev": 2 * m, "max pressure angle [deg]": sigfig(c.max_pressure_angle.to("deg").m),
-                     "piston travel/rev [in]": sigfig(2 * m * c.stroke.to("in").m)})
+                     "strokes/rev": c.strokes_per_revolution,
+                     "max pressure angle [deg]": sigfig(c.max_pressure_angle.to("deg").m),
+                     "piston travel/rev [in]": sigfig(c.travel_per_revolution.to("in").m)})
     head = (f"Figure 8 summary: {law_title(design_cam.law)} track, S = {sigfig(design_cam.stroke.to('in').m)} in, "
             f"r = {sigfig(design_cam.radius.to('in').m)} in, S/r = {sigfig(design_cam.stroke_to_radius)}")
     return head + "\n" + pd.DataFrame(rows).set_index("m").to_string()
@@ -113,7 +114,6 @@ def draw_laws(stroke, radius, harmonics, fig=None):
 def laws_summary(stroke, radius, harmonics, rotary_speed):
     """Peaks of v, a (per radian and in time) and phi for the three laws, as a Markdown table."""
     rows = []
-    w = rotary_speed.to("rad/s").m
     n = sigfig(rotary_speed.to("rpm").m)
     for law in LAWS:
         c = cam(law, stroke, radius, harmonics)
@@ -122,9 +122,8 @@ def laws_summary(stroke, radius, harmonics, rotary_speed):
             "peak v [in/rad]": sigfig(c.peak_velocity.to("in/rad").m),
             "peak abs(a) [in/rad²]": sigfig(c.peak_acceleration.to("in/rad**2").m),
             "a at dwell [in/rad²]": sigfig(abs(c.acceleration(Q_(0, "deg")).to("in/rad**2").m) + 0.0),
-            f"peak dz/dt at {n} rpm [in/s]": sigfig(c.peak_velocity.to("in/rad").m * w),
-            f"peak abs(a) at {n} rpm [g]": sigfig(
-                Q_(c.peak_acceleration.to("in/rad**2").m * w**2, "in/s**2").to("standard_gravity").m),
+            f"peak dz/dt at {n} rpm [in/s]": sigfig(c.peak_velocity_in_time(rotary_speed).to("in/s").m),
+            f"peak abs(a) at {n} rpm [g]": sigfig(c.peak_acceleration_in_time(rotary_speed).to("standard_gravity").m),
             "max phi [deg]": sigfig(c.max_pressure_angle.to("deg").m),
         })
     title = (f"Figures 9-10 summary: S = {sigfig(stroke.to('in').m)} in, r = {sigfig(radius.to('in').m)} in, "

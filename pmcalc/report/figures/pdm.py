@@ -22,11 +22,13 @@ def draw_survey(points: list[SurveyPoint], rocks, ratio, depth_of_cut, speed):
         ax_t.fill_between(od.m, t_lo.to("ft*lbf").m, t_hi.to("ft*lbf").m, color=color, alpha=0.25, label=label)
         ax_p.fill_between(od.m, p_lo.to("hp").m, p_hi.to("hp").m, color=color, alpha=0.25, label=label)
     for p in points:
-        od, t_op = p.outer_diameter.to("in").m, p.operating_torque.to("ft*lbf").m
-        ax_t.plot(od, t_op, "ks", ms=7)
+        od = p.outer_diameter.to("in").m
+        if p.operating_torque is not None:
+            ax_t.plot(od, p.operating_torque.to("ft*lbf").m, "ks", ms=7)
         if p.stall_torque is not None:
             ax_t.plot(od, p.stall_torque.to("ft*lbf").m, "ks", mfc="none", ms=7)
-        ax_t.annotate(p.name, (od, t_op), fontsize=7, xytext=(5, -10), textcoords="offset points")
+        shown = p.operating_torque if p.operating_torque is not None else p.stall_torque
+        ax_t.annotate(p.name, (od, shown.to("ft*lbf").m), fontsize=7, xytext=(5, -10), textcoords="offset points")
         if p.power is not None:
             marker = "o" if p.power_from.startswith("model") else "^"
             ax_p.plot(od, p.power.to("hp").m, "k" + marker, ms=7)

@@ -128,8 +128,7 @@ def draw_contact(frictions=FRICTIONS, highlight: float = 0.05, fig=None):
         if mu > 0:
             eff = forces.drive_efficiency(Q_(phi[1:], "deg"), mu)
             bx.plot(phi[1:], eff, color=line.get_color(), label=f"mu = {mu:g}")
-            lam = forces.friction_angle(mu).to("deg").m
-            best = 45 + lam / 2
+            best = forces.best_pressure_angle(mu).to("deg").m
             bx.plot([best], [forces.drive_efficiency(Q_(best, "deg"), mu)], "o", color=line.get_color(), ms=4)
     lam = forces.friction_angle(highlight).to("deg").m
     for a in (ax, bx):
@@ -152,7 +151,8 @@ def contact_summary(frictions=FRICTIONS, angles=(5, 10, 20, 30, 45, 60, 75)) -> 
     for mu in frictions:
         ratio = forces.tangential_force(Q_(1, "lbf"), Q_(list(angles), "deg"), mu).to("lbf").m
         lam = forces.friction_angle(mu).to("deg").m
-        rows[f"mu = {mu:g}"] = [sigfig(lam, 3), sigfig(45 + lam / 2, 3)] + [sigfig(x, 3) for x in ratio]
+        rows[f"mu = {mu:g}"] = [sigfig(lam, 3), sigfig(forces.best_pressure_angle(mu).to("deg").m, 3)] + [
+            sigfig(x, 3) for x in ratio]
     index = ["locks below [deg]", "best efficiency at [deg]"] + [f"F_T/F_A at {a} deg" for a in angles]
     return "Figure 12 summary\n" + pd.DataFrame(rows, index=index).to_string()
 
@@ -209,7 +209,7 @@ def module_summary(module: AxialModule, differential_pressure, speed, high_speed
         f"ft·lbf; ideal flow at {sigfig(speed.to('rpm').m)} rpm {sigfig(module.ideal_flow(speed).to('gpm').m)} gpm",
         f"  peak inertia force m_p a omega^2: {sigfig(module.peak_inertia_force(speed).to('lbf').m, 3)} lbf at "
         f"{sigfig(speed.to('rpm').m)} rpm, {sigfig(module.peak_inertia_force(high_speed).to('lbf').m, 3)} lbf at "
-        f"{sigfig(high_speed.to('rpm').m)} rpm (pressure force {sigfig((dp * module.piston_area).to('lbf').m)} lbf)",
+        f"{sigfig(high_speed.to('rpm').m)} rpm (pressure force {sigfig(module.pressure_force(dp).to('lbf').m)} lbf)",
     ])
 
 
