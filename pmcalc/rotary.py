@@ -374,7 +374,7 @@ class RotaryModule:
         """Figure 17 evaluated (the harmonic drive as its cycle mean, with its mean efficiency eta_hd)."""
         dp = float(arg(differential_pressure, "differential_pressure", "Delta_p_m"))
         units = {"blade": ("m**2", "F_b", "N", "lbf"), "rotary piston": ("m", "T_RP", "N*m", "ft*lbf"),
-                 "power screw": ("1/m", "F_T_PS", "N", "lbf"), "screw drives ring": ("", "F_A", "N", "lbf"),
+                 "power screw": ("1/m", "F_T_PS", "N", "lbf"), "screw to ring": ("", "F_A", "N", "lbf"),
                  "harmonic drive": ("", "F_T_HD", "N", "lbf"), "rotor": ("m", "T_bar", "N*m", "ft*lbf")}
         out, signal = [], dp
         for name, expr in eq.torque_blocks().items():
@@ -386,7 +386,8 @@ class RotaryModule:
 
     def _gain(self, expr) -> float:
         values = {sym(k): v for k, v in self.parameters_si.items()}
-        values[sym("eta_hd")] = self.harmonic_drive_efficiency()
+        values.update({sym("eta_hd"): self.harmonic_drive_efficiency(), sym("A_b"): self.blade_area_si,
+                       sym("r_b_blade"): self.pressure_centroid_si, sym("S"): self.ring_stroke_si})
         return float(expr.subs(values))
 
     # -- periods ---------------------------------------------------------------------------------------------

@@ -154,13 +154,19 @@ def amplitude_for_pressure_angle() -> sp.Eq:
     return sp.Eq(S, sp.solve(sp.Eq(sp.tan(phi), sp.tan(peak)), S)[0])
 
 
+def _in_primitives(expr: sp.Expr) -> sp.Expr:
+    """``expr`` with A_b, r_b and S replaced by the relations that define them (geometry and lead)."""
+    return expr.subs({sym("A_b"): blade_area().rhs, sym("r_b_blade"): pressure_centroid().rhs,
+                      sym("S"): ring_stroke().rhs})
+
+
 def speed_blocks() -> dict[str, sp.Expr]:
-    """The gains of Figure 16, flow to rotor speed: Q -> omega_RP -> ring speed -> rotor speed (cycle mean)."""
-    A_b_r_b = blade_area().rhs * pressure_centroid().rhs
+    """The gains of Figure 16, flow to rotor speed: Q -> omega_RP -> ring speed -> rotor speed (cycle mean),
+    in the module's symbols (A_b, r_b and S stand for their relations)."""
     return {
-        "rotary piston": 1 / (n_b * A_b_r_b),  # omega_RP = Q / (dV/dpsi)
+        "rotary piston": 1 / (n_b * sym("A_b") * sym("r_b_blade")),  # omega_RP = Q / (dV/dpsi)
         "power screw": r_ps * sp.tan(lam),  # ring speed = r_ps tan(lambda) omega_RP
-        "harmonic drive": sp.pi / (n * ring_stroke().rhs),  # rotor turns pi/n while the ring travels S (mean)
+        "harmonic drive": sp.pi / (n * sym("S")),  # the rotor turns pi/n while the ring travels S (mean)
     }
 
 
@@ -168,11 +174,11 @@ def torque_blocks() -> dict[str, sp.Expr]:
     """The gains of Figure 17, differential pressure to rotor torque (the harmonic drive as its cycle mean)."""
     F_A_over_F_T = ring_force().rhs / sym("F_T_PS")
     return {
-        "blade": blade_area().rhs,  # F_b = dp A_b
-        "rotary piston": n_b * pressure_centroid().rhs,  # T_RP = n_b r_b F_b
+        "blade": sym("A_b"),  # F_b = dp A_b
+        "rotary piston": n_b * sym("r_b_blade"),  # T_RP = n_b r_b F_b
         "power screw": 1 / r_ps,  # F_T,PS = T_RP / r_ps
-        "screw drives ring": F_A_over_F_T,  # F_A, with the screw's friction
-        "harmonic drive": sym("eta_hd") * n * ring_stroke().rhs / (sp.pi * r),  # mean F_T,HD / F_A (eq. 14)
+        "screw to ring": F_A_over_F_T,  # F_A, with the screw's friction
+        "harmonic drive": sym("eta_hd") * n * sym("S") / (sp.pi * r),  # mean F_T,HD / F_A (eq. 14)
         "rotor": r,  # T = F_T,HD r (eq. 15)
     }
 
@@ -181,7 +187,7 @@ def torque_blocks() -> dict[str, sp.Expr]:
 def mean_speed() -> sp.Eq:
     """omega = 2 pi Q / D_p: the product of the Figure 16 gains, by sympy (the mean rotor speed is Q / D)."""
     Q = sym("Q")
-    product = sp.simplify(Q * sp.prod(list(speed_blocks().values())))
+    product = sp.simplify(_in_primitives(Q * sp.prod(list(speed_blocks().values()))))
     ideal = 2 * sp.pi * Q / displacement().rhs
     if sp.simplify(product - ideal.subs(alpha, alpha)) != 0:
         raise RuntimeError(f"flow-to-speed chain {product} is not 2 pi Q / D = {sp.simplify(ideal)}")
@@ -191,7 +197,7 @@ def mean_speed() -> sp.Eq:
 @cache
 def mean_torque() -> sp.Eq:
     """T_bar = eta_ps eta_hd dp D_p / (2 pi): the product of the Figure 17 gains, by sympy."""
-    product = sp.simplify(dp * sp.prod(list(torque_blocks().values())))
+    product = sp.simplify(_in_primitives(dp * sp.prod(list(torque_blocks().values()))))
     eta_ps = screw_efficiency().rhs
     ideal = sym("eta_hd") * eta_ps * dp * displacement().rhs / (2 * sp.pi)
     if sp.simplify(product - ideal) != 0:
@@ -218,7 +224,7 @@ def derivation_steps() -> tuple[Step, ...]:
         Step("rotary piston torque: $n_b$ blades, $\\Delta p A_b$ at $r_b$", rotary_piston_torque()),
         Step("sector between two vanes", sector_area()),
         Step("stroke left by a blade and a vane (angles at the inner radius)", stroke_limit()),
-        Step("chamber swept in one stroke; chambers; all chambers", chamber_area()),
+        Step("chamber swept in one stroke", chamber_area()),
         Step("chambers of $n_b$ blades", chambers()),
         Step("all chambers", total_area()),
         Step("volume of all chambers", total_volume()),
@@ -231,6 +237,6 @@ def derivation_steps() -> tuple[Step, ...]:
         Step("Figure 16 gains multiplied: the mean rotor speed", mean_speed()),
         Step("Figure 17 gains multiplied: the mean rotor torque", mean_torque()),
         Step("oscillation frequency of the rotary piston", oscillation_frequency()),
-        Step("total and pressure cycle periods", periods()[0]),
+        Step("total cycle period", periods()[0]),
         Step("pressure cycle period", periods()[1]),
     )

@@ -110,20 +110,20 @@ def draw_module(module: RotaryModule, housing_diameter, fig=None):
 
 def draw_block_diagram(blocks: list[Block], input_label: str, title: str, fig=None):
     """A block diagram: the input, then each block with its gain (sympy LaTeX and value) and the signal after it."""
-    fig = fig or plt.figure(figsize=(12, 2.6))
+    fig = fig or plt.figure(figsize=(10, 3.0))
     ax = fig.subplots()
-    width, gap = 1.0, 0.55
+    width, gap = 1.0, 0.6
     x = 0.2
-    ax.text(x, 0.5, input_label, ha="left", va="center", fontsize=8)
+    ax.text(x, 0.62, input_label, ha="left", va="bottom", fontsize=8)
     x += 0.9
     for b in blocks:
         ax.add_patch(FancyArrowPatch((x - gap, 0.5), (x, 0.5), arrowstyle="-|>", mutation_scale=10, color="0.2"))
         ax.add_patch(Rectangle((x, 0.15), width, 0.7, fill=False, lw=1.2))
         ax.text(x + width / 2, 0.72, b.name, ha="center", va="center", fontsize=7, weight="bold")
-        ax.text(x + width / 2, 0.5, f"${latex(b.expression)}$", ha="center", va="center", fontsize=7)
-        ax.text(x + width / 2, 0.27, _value(b.gain), ha="center", va="center", fontsize=6.5, color="0.25")
+        ax.text(x + width / 2, 0.5, f"${latex(b.expression)}$", ha="center", va="center", fontsize=10)
+        ax.text(x + width / 2, 0.27, _value(b.gain), ha="center", va="center", fontsize=8, color="0.25")
         ax.text(x + width + gap / 2, 0.06, f"${latex(_symbol(b.output_name))}$\n{_value(b.output)}", ha="center",
-                va="top", fontsize=6.5, color="crimson")
+                va="top", fontsize=8, color="crimson")
         x += width + gap
     ax.add_patch(FancyArrowPatch((x - gap, 0.5), (x - 0.05, 0.5), arrowstyle="-|>", mutation_scale=10, color="0.2"))
     ax.set(xlim=(0, x + 0.1), ylim=(-0.45, 1.0), title=title)
