@@ -151,6 +151,22 @@ class CamLaw:
         """The largest |dz/dtheta| (m/rad), at mid-stroke (theta = beta/2) for the symmetric laws."""
         return float(abs(self.velocity_si(math.pi / (2 * self.harmonics))))
 
+    def scalar_si(self):
+        """A plain-Python function theta -> (z, v) on floats (m, m/rad), for the right-hand sides of solvers that
+        call it one angle at a time (numpy's per-call overhead dominates there). The same law as
+        :meth:`displacement_si` and :meth:`velocity_si`, lambdified with the math module."""
+        z, v = _law_math(self.law)
+        S, m = self.stroke_si, self.harmonics
+        beta = math.pi / m
+
+        def kinematics(th: float):
+            psi = th % (2 * beta)
+            if psi <= beta:
+                return z(S, m, psi), v(S, m, psi)
+            return z(S, m, 2 * beta - psi), -v(S, m, 2 * beta - psi)  # the return mirrors the rise
+
+        return kinematics
+
     def peak_acceleration_si(self, points: int = 14401) -> float:
         """The largest |d2z/dtheta2| (m/rad**2) over a revolution (on a grid of ``points``, dwells on it)."""
         th = np.linspace(0.0, 2 * math.pi, points)
@@ -325,3 +341,10 @@ def _phi_form() -> NumericForm:
 def law_title(law: str) -> str:
     """The display name of a law."""
     return _CLASSES[law].title
+
+
+@cache
+def _law_math(law: str):
+    """z and v of a law's rise as plain-Python functions of (S, m, theta) (math module, cse)."""
+    args = [sym("S"), sym("m"), sym("theta")]
+    return tuple(sp.lambdify(args, expr, "math", cse=True) for expr in law_kinematics(law)[:2])

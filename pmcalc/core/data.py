@@ -79,6 +79,16 @@ def _positive(text: str, where: str, field: str, optional: bool = False):
     return value
 
 
+def _finite(text, where: str, field: str):
+    try:
+        value = float(text)
+    except (TypeError, ValueError):
+        raise DataError(f"{where}: field {field!r}: {text!r} is not a number") from None
+    if not math.isfinite(value):
+        raise DataError(f"{where}: field {field!r}: {value!r} must be a finite number")
+    return value
+
+
 def _status(row: dict, where: str) -> str:
     status = row.get("status", "")
     if status not in STATUSES:
@@ -184,7 +194,9 @@ def load_parameters(name: str | os.PathLike) -> dict[str, Parameter]:
             if "values" not in row or not isinstance(row["values"], list) or not row["values"]:
                 raise DataError(f"{where}: field 'values': a non-empty list is required")
             unit = _unit(row.get("unit", ""), where, None)
-            numbers = [_positive(v, where, "values") for v in row["values"]]
+            # Values are positive unless the entry says `signed = true` (an advance, an overlap).
+            check = _finite if row.get("signed") is True else _positive
+            numbers = [check(v, where, "values") for v in row["values"]]
             value = Q_(numbers[0] if len(numbers) == 1 else numbers, unit)
         out[entry] = Parameter(entry, value, str(row.get("unit", "")), status, str(row.get("source", "")),
                                str(row.get("reason", "")))

@@ -37,7 +37,11 @@ def arg(value, name: str, key: str, *, low=None, high=None, low_inclusive=None, 
     """
     meta = info(key)
     x = to_magnitude(value, name, meta.si, meta.unit, meaning=f"{key}, {meta.meaning}")
-    scale = float(Q_(1.0, meta.si).to(meta.unit).magnitude) if meta.unit else 1.0
+    if meta.unit and Q_(0.0, meta.unit).to(meta.si).magnitude != 0:  # degC: an offset, not a factor
+        def scale(v, _si=meta.si, _unit=meta.unit):
+            return float(Q_(v, _si).to(_unit).magnitude)
+    else:
+        scale = float(Q_(1.0, meta.si).to(meta.unit).magnitude) if meta.unit else 1.0
     return require_range(
         x, name, meta.unit,
         meta.low if low is None else low, meta.high if high is None else high,

@@ -131,7 +131,8 @@ def require_range(x, name: str, unit: str, low=0.0, high=math.inf,
                   low_inclusive=False, high_inclusive=False, scale=1.0):
     """Raise ValueError naming ``name``, the offending value and the valid range.
 
-    ``x`` is in SI; ``scale`` converts it to ``unit`` for the message only.
+    ``x`` is in SI; ``scale`` converts it to ``unit`` for the message only: a factor, or a function of the
+    SI value for units with an offset (degC).
     """
     x = np.asarray(x, dtype=float)
     ok = np.isfinite(x)
@@ -139,10 +140,11 @@ def require_range(x, name: str, unit: str, low=0.0, high=math.inf,
     ok &= (x <= high) if high_inclusive else (x < high)
     if not np.all(ok):
         bad_index = np.flatnonzero(~ok.ravel())[0]
-        bad = x.ravel()[bad_index] * scale
+        shown = scale if callable(scale) else (lambda v: v * scale)
+        bad = shown(x.ravel()[bad_index])
         where = "" if x.ndim == 0 else f" (element {bad_index})"
-        lo = f"{'[' if low_inclusive else '('}{sigfig(low * scale)}"
-        hi = f"{sigfig(high * scale) if math.isfinite(high) else 'inf'}{']' if high_inclusive else ')'}"
+        lo = f"{'[' if low_inclusive else '('}{sigfig(shown(low)) if math.isfinite(low) else '-inf'}"
+        hi = f"{sigfig(shown(high)) if math.isfinite(high) else 'inf'}{']' if high_inclusive else ')'}"
         u = f" {label(unit)}" if unit else ""
         raise ValueError(
             f"{name} = {sigfig(bad)}{u}{where} is outside the valid range {lo}, {hi}{u}"

@@ -25,6 +25,7 @@ def printed(number: int) -> sp.Eq:
         3: sp.Eq(delta, ROP / (60 * N_m)),  # [ft/rev]
         4: sp.Eq(P_m, 2 * sp.pi * T * N_m / (60 * 550)),  # [hp]
         **_section4()[0],
+        **_section5(),
     }
     try:
         return forms[number]
@@ -69,6 +70,25 @@ def _section4() -> tuple[dict, dict]:
     return last, earlier
 
 
+def _section5() -> dict:
+    """Eqs. 16-25 as printed (the last form on each line; eq. 18 without its loose '= 0')."""
+    M, rho, V, Mdot, Q, P, P_b = (sym(k) for k in ("M", "rho", "V", "Mdot", "Q", "P", "P_b"))
+    beta, dP_drho, dP, dV, drho = (sym(k) for k in ("beta_f", "dP_drho", "dP_dt", "dV_dt", "drho_dt"))
+    omega, dP_th, dV_th, C_d, A_0 = (sym(k) for k in ("omega", "dP_dtheta", "dV_dtheta", "C_d", "A_0"))
+    return {
+        16: sp.Eq(M, rho * V),
+        17: sp.Eq(Mdot, drho * V + rho * dV),
+        18: sp.Eq(Mdot, rho * Q),
+        19: sp.Eq(beta, rho * dP_drho),
+        20: sp.Eq(rho * Q, rho / beta * dP * V + rho * dV),
+        21: sp.Eq(rho / beta * dP * V, rho * (Q - dV)),
+        22: sp.Eq(dP, beta / V * (Q - dV)),
+        23: sp.Eq(dP_th * omega, beta / V * (Q - dV_th * omega)),
+        24: sp.Eq(dP_th, beta / V * (Q / omega - dV_th)),
+        25: sp.Eq(Q, C_d * A_0 * sp.sqrt(2 * sp.Abs((P_b - P) / rho))),
+    }
+
+
 ERRATA = [
     ("3", "N appears where the rotary speed N_m is meant (the text then names N_m)."),
     ("3", "delta is said to be in ft/rev after eq. 1, while the nomenclature and eq. 3's "
@@ -81,6 +101,10 @@ ERRATA = [
     ("12-13", "'horizontal' and 'vertical' follow the power-screw figure of Shigley and Mitchell, "
               "where the load is vertical; for the piston, eq. 12 is along the piston axis and eq. 13 "
               "along the circumference. The caption of Figure 12 itself renames F to F_A and P to F_T."),
+    ("18", "'= Mdot_in - Mdot_out = 0' is loose: what is zero is the balance dM/dt - (Mdot_in - Mdot_out); "
+           "dM/dt itself is rho Q, Q the net volume inflow, and is zero only at a steady state."),
+    ("23", "the paper prints dP/dt = dP/dtheta dtheta/dt on the left; the form transcribed is its last, "
+           "with dtheta/dt = omega."),
 ]
 
 

@@ -1,0 +1,121 @@
+"""The control-volume model: analytic limits, conservation, the quasi-static limit of chapter 3, bad input."""
+
+import math
+from concurrent.futures import ProcessPoolExecutor
+
+import numpy as np
+import pint
+import pytest
+from scipy.integrate import solve_ivp
+
+from pmcalc import Q_
+from pmcalc.axial_module import Motor
+from pmcalc.control_volume import MotorModel, operating_map
+
+N, PS, PE = Q_(200, "rpm"), Q_(2600, "psi"), Q_(2000, "psi")
+
+
+@pytest.fixture(scope="module")
+def model():
+    return MotorModel.from_data()
+
+
+@pytest.fixture(scope="module")
+def run(model):
+    return model.simulate(N, PS, PE)
+
+
+def test_a_closed_chamber_follows_eq_19(model):
+    # Ports shut, no leakage: chamber B is compressed on the rise, P = P0 + beta ln(V0/V) for constant beta.
+    closed = model.with_(port_area=Q_(0, "in**2"), clearance=Q_(0, "in"))
+    op = closed.operating_point_si(N.to("rad/s").m, PS.to("Pa").m, PE.to("Pa").m)
+    rhs, jac = closed.system_si(op)
+    beta = math.pi / closed.module.cam.harmonics
+    p0 = np.array([PS.to("Pa").m, PE.to("Pa").m])
+    sol = solve_ivp(rhs, (0.0, 0.4 * beta), p0, method="Radau", jac=jac, rtol=1e-10, atol=1e-3, dense_output=True)
+    th = np.linspace(0.0, 0.4 * beta, 9)
+    V_A, V_B, _, _ = closed.volumes_si(th)
+    P = sol.sol(th)
+    assert P[1] == pytest.approx(p0[1] + op["beta"] * np.log(V_B[0] / V_B), rel=1e-7)
+    assert P[0] == pytest.approx(p0[0] + op["beta"] * np.log(V_A[0] / V_A), rel=1e-6, abs=1e-2)
+
+
+def test_periodic_steady_state_is_verified(run):
+    assert run.converged and run.periods >= 2 and run.cycle_change < 1e-6
+
+
+def test_energy_is_conserved(run):
+    # Hydraulic power in = shaft power + throttling + leakage + friction + compression, each loss >= 0.
+    assert abs(run.energy_balance) < 1e-3
+    assert all(v.m >= 0 for v in run.losses.values())
+    assert run.efficiency < run.mechanical_efficiency * run.volumetric_efficiency + 0.01
+
+
+def test_mass_is_conserved(model, run):
+    # Supply in less exhaust out over a cycle is what the chambers' water was compressed by: small, and the
+    # volumetric efficiency is the ideal flow D N over the supply flow.
+    ideal = (model.displacement * N).to("gpm").m
+    assert run.ideal_flow.to("gpm").m == pytest.approx(ideal, rel=1e-12)
+    assert run.volumetric_efficiency == pytest.approx(ideal / run.mean_supply_flow.to("gpm").m, rel=1e-12)
+
+
+def test_lossless_limit_is_dp_d_over_2pi(model):
+    lossless = model.with_(port_area=Q_(3.0, "in**2"), clearance=Q_(0, "in"),
+                           module=model.module.with_(friction=0.0))
+    r = lossless.simulate(N, PS, PE)
+    assert r.mean_torque.to("ft*lbf").m == pytest.approx(r.ideal_torque.to("ft*lbf").m, rel=5e-3)
+    assert r.mean_supply_flow.to("gpm").m == pytest.approx(r.ideal_flow.to("gpm").m, rel=5e-3)
+
+
+def test_large_ports_match_the_quasi_static_motor(model):
+    big = model.with_(port_area=Q_(3.0, "in**2"), clearance=Q_(0, "in"))
+    r = big.simulate(N, PS, PE)
+    quasi = Motor(model.module, 3).stats(PS - PE, N).mean.to("ft*lbf").m
+    assert r.mean_torque.to("ft*lbf").m == pytest.approx(quasi, rel=1e-2)
+
+
+def test_leakage_and_throttling_cost_torque_and_flow(model, run):
+    quasi = Motor(model.module, 3).stats(PS - PE, N).mean.to("ft*lbf").m
+    assert run.mean_torque.to("ft*lbf").m < quasi
+    assert run.mean_supply_flow > run.ideal_flow
+    assert run.losses["leakage"].m > 0 and run.losses["throttling"].m > 0
+
+
+def test_results_do_not_depend_on_the_orifice_transition(model, run):
+    other = model.with_(orifice_transition=Q_(0.25, "psi")).simulate(N, PS, PE)
+    assert other.mean_torque.m == pytest.approx(run.mean_torque.m, rel=1e-3)
+
+
+def test_bad_input_names_the_parameter(model):
+    with pytest.raises(ValueError, match="rotary_speed = 0 rpm"):
+        model.simulate(Q_(0, "rpm"), PS, PE)
+    with pytest.raises(ValueError, match="supply_pressure = 2000 psi is outside the valid range"):
+        model.simulate(N, PE, PE)
+    with pytest.raises(ValueError, match="clearance = -0.001 in is outside the valid range"):
+        model.with_(clearance=Q_(-0.001, "in"))
+    with pytest.raises(ValueError, match="port_area = 5 in"):
+        model.with_(port_area=Q_(5, "in**2"))
+    with pytest.raises(ValueError, match="exhaust_pressure = 200 psi"):
+        model.with_(temperature=Q_(300, "degC")).simulate(N, Q_(800, "psi"), Q_(200, "psi"))
+    with pytest.raises(pint.DimensionalityError, match="port_area"):
+        model.with_(port_area=Q_(1, "in"))
+
+
+def test_operating_map_with_a_process_pool(model):
+    speeds, pressures = [150.0, 250.0], Q_([2400, 2600], "psi")
+    serial = operating_map(model, speeds, pressures, PE)
+    with ProcessPoolExecutor(max_workers=2) as pool:
+        parallel = operating_map(model, speeds, pressures, PE, executor=pool)
+    assert parallel["mean_torque"].m == pytest.approx(serial["mean_torque"].m, rel=1e-6)  # solver tolerance
+    assert parallel["mean_torque"].shape == (2, 2)
+    # Torque grows with the differential pressure.
+    assert np.all(np.diff(serial["mean_torque"].m, axis=1) > 0)
+
+
+def test_operating_map_on_a_local_dask_cluster(model):
+    distributed = pytest.importorskip("distributed")
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
+                                  host="127.0.0.1") as cluster, distributed.Client(cluster) as client:
+        result = operating_map(model, [200.0], Q_([2600], "psi"), PE, executor=client.get_executor())
+    serial = operating_map(model, [200.0], Q_([2600], "psi"), PE)
+    assert result["mean_torque"].m == pytest.approx(serial["mean_torque"].m, rel=1e-6)
