@@ -12,6 +12,7 @@ parts:
       - file: chapters/01_requirements
       - file: chapters/02_reference_pdm
       - file: chapters/03_piston_motors
+      - file: chapters/04_control_volume
       - file: chapters/05_rotary_module
   - caption: Sources
     chapters:

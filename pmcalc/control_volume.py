@@ -52,7 +52,8 @@ from .equations import get
 from .fluid import water_si
 from .kinematics import cam
 
-__all__ = ["MotorModel", "Run", "SolverError", "design", "operating_map"]
+__all__ = ["MotorModel", "Run", "SolverError", "StudyRow", "convergence", "design", "instantaneous_si", "operating_map",
+           "recommended_valves", "valve_study"]
 
 GAUSS = np.polynomial.legendre.leggauss(8)
 _MATH: dict = {}  # the right-hand side and Jacobian lambdified with the math module (one angle per call)
@@ -399,6 +400,12 @@ class Run:
         return bool(self.min_pressure < self.vapour_pressure)
 
     @property
+    def ripple(self) -> float:
+        """(max - min) / mean of the rotor torque over the revolution."""
+        t = self.torque.to("ft*lbf").m
+        return float((t.max() - t.min()) / t.mean())
+
+    @property
     def volumetric_efficiency(self) -> float:
         return float(self.ideal_flow / self.mean_supply_flow)
 
@@ -432,13 +439,13 @@ def _evaluate(model: MotorModel, op: dict, sol, panels: int) -> Run:
             weights.append(0.5 * (hi - lo) * wq)
     th = np.concatenate(nodes)
     wts = np.concatenate(weights) / period  # a mean over the period
-    terms = _instant(model, op, sol, th)
+    terms = instantaneous_si(model, op, sol, th)
     mean = {k: float(np.sum(wts * v)) for k, v in terms.items()}
     omega, m = op["omega"], model.modules
     # Arrays over one motor revolution for the figures: uniform grid, the modules phase-shifted.
     grid = np.linspace(0.0, 2 * math.pi, 3601)
     phases = np.arange(m) * (period / 2) / m
-    per_module = [_instant(model, op, sol, np.mod(grid - p, period)) for p in phases]
+    per_module = [instantaneous_si(model, op, sol, np.mod(grid - p, period)) for p in phases]
     torque = sum(t["torque"] for t in per_module)
     flow = sum(t["supply_flow"] for t in per_module)
     pressures = np.concatenate([np.vstack([t["P_A"], t["P_B"]]) for t in per_module])
@@ -460,8 +467,9 @@ def _evaluate(model: MotorModel, op: dict, sol, panels: int) -> Run:
     )
 
 
-def _instant(model: MotorModel, op: dict, sol, th) -> dict:
-    """The instantaneous flows, powers and torque of one module at angles th (within one period)."""
+def instantaneous_si(model: MotorModel, op: dict, sol, th) -> dict:
+    """The instantaneous flows, powers and torque of one module at angles th (within one period), from a dense
+    solution ``sol`` (``sol.sol(th)`` gives the two chamber pressures): the integrands of the means (SI floats)."""
     P_A, P_B = sol.sol(th)
     _, _, flows = _rhs_functions()
     a_sA, a_eA, a_sB, a_eB = model.port_areas_si(th)
@@ -497,26 +505,92 @@ def _instant(model: MotorModel, op: dict, sol, th) -> dict:
 def _solve_point(args):
     model, n, ps, pe = args
     run = model.simulate(Q_(n, "rpm"), Q_(ps, "psi"), Q_(pe, "psi"))
-    return (n, ps, run.mean_torque.to("ft*lbf").m, run.mean_supply_flow.to("gpm").m, run.efficiency,
-            run.min_pressure.to("psi").m)
+    return (run.mean_torque.to("ft*lbf").m, run.mean_supply_flow.to("gpm").m, run.efficiency,
+            run.min_pressure.to("psi").m, run.volumetric_efficiency, run.mechanical_efficiency)
 
 
 def operating_map(model: MotorModel, rotary_speeds, supply_pressures, exhaust_pressure,
-                  executor: Executor | None = None):
+                  executor: Executor | None = None, progress: bool = False):
     """Solve a grid of operating points (speed x supply pressure); ``executor`` is any
     ``concurrent.futures.Executor`` (a process pool, or a Dask cluster's ``get_executor()``).
 
-    Returns a dict of arrays (shape speeds x pressures) as quantities: mean torque (ft*lbf), mean flow (gpm),
-    efficiency, minimum chamber pressure (psi).
+    Returns a dict of arrays (shape speeds x pressures): mean torque (ft*lbf), mean supply flow (gpm), the
+    overall, volumetric and mechanical efficiencies, the least chamber pressure (psi); and the grid.
+    ``progress=True`` shows a text progress bar (for interactive sweeps; the book leaves it off).
     """
-    speeds = np.atleast_1d(Q_(rotary_speeds).to("rpm").m if isinstance(rotary_speeds, pint.Quantity)
-                           else rotary_speeds)
-    pressures = np.atleast_1d(supply_pressures.to("psi").m)
-    pe = float(exhaust_pressure.to("psi").m)
+    given = rotary_speeds if isinstance(rotary_speeds, pint.Quantity) else Q_(np.asarray(rotary_speeds, float), "rpm")
+    speeds = np.atleast_1d(np.asarray(speed(given)) * 60 / (2 * math.pi))  # rpm
+    pe = float(Q_(arg(exhaust_pressure, "exhaust_pressure", "P_e"), "Pa").to("psi").m)
+    pressures = np.atleast_1d(Q_(arg(supply_pressures, "supply_pressures", "P_s"), "Pa").to("psi").m)
     jobs = [(model, float(n), float(p), pe) for n in speeds for p in pressures]
-    results = list(executor.map(_solve_point, jobs)) if executor is not None else [_solve_point(j) for j in jobs]
-    shape = (len(speeds), len(pressures))
-    arr = np.array([r[2:] for r in results]).reshape(*shape, 4)
+    runner = executor.map if executor is not None else map
+    results = []
+    for k, r in enumerate(runner(_solve_point, jobs), start=1):
+        results.append(r)
+        if progress:
+            print(f"\roperating map: {k}/{len(jobs)} points", end="", flush=True)
+    if progress:
+        print()
+    arr = np.array(results).reshape(len(speeds), len(pressures), 6)
     return {"rotary_speed": Q_(speeds, "rpm"), "supply_pressure": Q_(pressures, "psi"),
+            "differential_pressure": Q_(pressures - pe, "psi"),
             "mean_torque": Q_(arr[..., 0], "ft*lbf"), "mean_supply_flow": Q_(arr[..., 1], "gpm"),
-            "efficiency": arr[..., 2], "min_pressure": Q_(arr[..., 3], "psi")}
+            "efficiency": arr[..., 2], "min_pressure": Q_(arr[..., 3], "psi"),
+            "volumetric_efficiency": arr[..., 4], "mechanical_efficiency": arr[..., 5]}
+
+
+# --- studies -------------------------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class StudyRow:
+    """One solve of a study: the parameter varied, its value, and the results that matter."""
+
+    parameter: str
+    value: object
+    mean_torque: pint.Quantity
+    ripple: float
+    max_pressure: pint.Quantity
+    min_pressure: pint.Quantity
+    mean_supply_flow: pint.Quantity
+    throttling: pint.Quantity
+    efficiency: float
+    solve_seconds: float
+
+
+def _row(parameter, value, run: Run) -> StudyRow:
+    return StudyRow(parameter, value, run.mean_torque, run.ripple, run.max_pressure,
+                    run.min_pressure, run.mean_supply_flow, run.losses["throttling"], run.efficiency,
+                    run.solve_seconds)
+
+
+def convergence(model: MotorModel, rotary_speed, supply_pressure, exhaust_pressure,
+                rtols=(1e-4, 1e-5, 1e-6, 1e-7, 1e-8), transitions=None) -> list[StudyRow]:
+    """Mean torque, peak pressure and mean flow against the solver tolerance and the orifice transition p_cr."""
+    rows = [_row("rtol", r, model.simulate(rotary_speed, supply_pressure, exhaust_pressure, rtol=r,
+                                           periodic_tol=max(1e-6, 10 * r))) for r in rtols]
+    base = model.orifice_transition.to("psi").m
+    for p in (transitions if transitions is not None else Q_([4 * base, base, base / 4], "psi")):
+        rows.append(_row("orifice_transition", p, model.with_(orifice_transition=p).simulate(
+            rotary_speed, supply_pressure, exhaust_pressure)))
+    return rows
+
+
+def valve_study(model: MotorModel, rotary_speed, supply_pressure, exhaust_pressure, *, advances, port_areas,
+                overlaps) -> dict[str, list[StudyRow]]:
+    """One at a time: the valve timing advance, the port area and the overlap (negative: underlap)."""
+    out = {}
+    for name, values in (("valve_advance", advances), ("port_area", port_areas), ("valve_overlap", overlaps)):
+        out[name] = [_row(name, v, model.with_(**{name: v}).simulate(rotary_speed, supply_pressure, exhaust_pressure))
+                     for v in values]
+    return out
+
+
+def recommended_valves(study: dict[str, list[StudyRow]], max_ripple: float | None = None) -> dict:
+    """Per parameter, the value of the highest overall efficiency whose torque ripple is at most ``max_ripple``
+    (default: the least ripple found, plus 5 %): the valve design the rest of the report uses."""
+    best = {}
+    for name, rows in study.items():
+        limit = (min(r.ripple for r in rows) + 0.05) if max_ripple is None else max_ripple
+        ok = [r for r in rows if r.ripple <= limit] or rows
+        best[name] = max(ok, key=lambda r: r.efficiency).value
+    return best

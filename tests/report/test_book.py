@@ -8,9 +8,10 @@ from pathlib import Path
 import pytest
 
 CHAPTERS = {1: "chapters/01_requirements.html", 2: "chapters/02_reference_pdm.html",
-            3: "chapters/03_piston_motors.html", 4: "chapters/05_rotary_module.html"}
-EQUATIONS = {1: [1, 2, 3, 4], 2: [], 3: list(range(5, 16)), 4: []}
-FIGURES = {1: 1, 2: 3, 3: 8, 4: 5}
+            3: "chapters/03_piston_motors.html", 4: "chapters/04_control_volume.html",
+            5: "chapters/05_rotary_module.html"}
+EQUATIONS = {1: [1, 2, 3, 4], 2: [], 3: list(range(5, 16)), 4: list(range(16, 26)), 5: []}
+FIGURES = {1: 1, 2: 3, 3: 11, 4: 4, 5: 5}
 PAGES = ("intro.html", *CHAPTERS.values(), "chapters/nomenclature.html", "chapters/bibliography.html")
 
 
@@ -99,6 +100,8 @@ def test_summaries_and_citations_rendered(book_html):
     assert "axial modules needed: 6" in text and "89400 psi" in text and "6.2 in" in text
     assert "<table" in text and "Housing summary" in text
     text = page(book_html, CHAPTERS[4])
+    assert "Figure 14 summary" in text and "Convergence at the design point" in text
+    text = page(book_html, CHAPTERS[5])
     assert "Figure 15 summary" in text and "Largest bit each motor turns" in text
 
 

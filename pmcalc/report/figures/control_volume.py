@@ -1,0 +1,167 @@
+"""Figure 14 of the paper rebuilt and the control-volume studies (sec. 5).
+
+- :func:`draw_figure14`: the ten panels (a-j) of a three-module motor at constant speed, from a
+  :class:`pmcalc.control_volume.Run`;
+- :func:`draw_valve_study`: mean torque, ripple, peak pressure and throttling loss against the
+  valve parameters;
+- :func:`draw_performance`: the axial motor in the PDM's Figure 3 format, at two temperatures.
+
+The numbers come from :mod:`pmcalc.control_volume`; these functions only draw and print them.
+"""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+
+from ...axial_module import Motor
+from ...control_volume import MotorModel, Run, StudyRow
+from ...core.units import Q_, sigfig
+from ..tables import markdown
+from .common import deg_axis
+
+PANELS = {
+    "a": "piston displacement z [in]", "b": r"velocity $dz/d\theta$ [in/rad]",
+    "c": r"acceleration $d^2z/d\theta^2$ [in/rad$^2$]", "d": r"pressure angle $\phi$ [deg]",
+    "e": "chamber volumes V [in$^3$]", "f": r"$dV/d\theta$ [in$^3$/rad]", "g": "chamber pressure P [psi]",
+    "h": "axial force per module $F_A$ [lbf]", "i": "supply flow Q [gpm]", "j": "rotor torque T [ft·lbf]",
+}
+
+
+def draw_figure14(model: MotorModel, run: Run, fig=None):
+    """Figure 14 (a-j) against rotor angle over one revolution; modules in colour, the motor in black."""
+    fig = fig or plt.figure(figsize=(12, 13))
+    axes = dict(zip(PANELS, fig.subplots(5, 2, sharex=True).ravel(), strict=True))
+    th = run.theta
+    c = model.module.cam
+    phases = Motor(model.module, model.modules).phases
+    for k, p in enumerate(phases):
+        col = f"C{k}"
+        local = th - p
+        V_A, V_B, dV_A, dV_B = model.volumes_si(local.to("rad").m)
+        axes["a"].plot(th.m, c.displacement(local).to("in").m, color=col, label=f"module {k + 1}")
+        axes["b"].plot(th.m, c.velocity(local).to("in/rad").m, color=col)
+        axes["c"].plot(th.m, c.acceleration(local).to("in/rad**2").m, color=col)
+        axes["d"].plot(th.m, c.pressure_angle(local).to("deg").m, color=col)
+        axes["e"].plot(th.m, Q_(V_A, "m**3").to("in**3").m, color=col)
+        axes["e"].plot(th.m, Q_(V_B, "m**3").to("in**3").m, color=col, ls="--")
+        axes["f"].plot(th.m, Q_(dV_A, "m**3").to("in**3").m, color=col)
+        axes["f"].plot(th.m, Q_(dV_B, "m**3").to("in**3").m, color=col, ls="--")
+        P = run.chamber_pressure.to("psi").m
+        axes["g"].plot(th.m, P[2 * k], color=col)
+        axes["g"].plot(th.m, P[2 * k + 1], color=col, ls="--")
+        axes["h"].plot(th.m, run.module_force[k].to("lbf").m, color=col)
+    axes["i"].plot(th.m, run.supply_flow.to("gpm").m, color="k")
+    axes["i"].axhline(run.mean_supply_flow.to("gpm").m, color="0.4", ls=":", label="mean (quadrature)")
+    axes["i"].axhline(run.ideal_flow.to("gpm").m, color="crimson", ls="--", lw=0.8, label="ideal D N")
+    axes["j"].plot(th.m, run.torque.to("ft*lbf").m, color="k")
+    axes["j"].axhline(run.mean_torque.to("ft*lbf").m, color="0.4", ls=":", label="mean (quadrature)")
+    axes["j"].axhline(run.ideal_torque.to("ft*lbf").m, color="crimson", ls="--", lw=0.8, label=r"$\Delta p\,D/2\pi$")
+    for key, ax in axes.items():
+        deg_axis(ax)
+        ax.set_title(f"({key})", loc="left", fontsize=9)
+        ax.set_ylabel(PANELS[key], fontsize=8)
+    for ax in (axes["i"], axes["j"]):
+        ax.set_xlabel(r"rotor angle $\theta$ [deg]")
+        ax.legend(fontsize=7, loc="lower right")
+    axes["a"].legend(fontsize=7, loc="upper right")
+    axes["g"].text(0.01, 0.03, "solid: chamber A (extension), dashed: chamber B", transform=axes["g"].transAxes,
+                   fontsize=7)
+    fig.tight_layout()
+    return fig
+
+
+def figure14_summary(model: MotorModel, run: Run) -> str:
+    """The key numbers of Figure 14 (3-4 significant digits)."""
+    losses = ", ".join(f"{k} {sigfig(v.to('hp').m, 3)}" for k, v in run.losses.items())
+    return "\n".join([
+        f"Figure 14 summary: {model.modules} modules, periodic steady state in {run.periods} periods "
+        f"(cycle-to-cycle change {'below' if run.cycle_change < 1e-6 else 'ABOVE'} 1e-6 of dp)",
+        f"  chamber pressure {sigfig(run.min_pressure.to('psi').m)} to {sigfig(run.max_pressure.to('psi').m)} psi "
+        f"(vapour pressure {sigfig(run.vapour_pressure.to('psi').m, 3)} psi; cavitation: "
+        f"{'yes' if run.cavitation else 'no'})",
+        f"  mean supply flow {sigfig(run.mean_supply_flow.to('gpm').m)} gpm (ideal D N "
+        f"{sigfig(run.ideal_flow.to('gpm').m)}), volumetric efficiency {sigfig(run.volumetric_efficiency, 4)}",
+        f"  mean torque {sigfig(run.mean_torque.to('ft*lbf').m)} ft·lbf (dp D/2pi "
+        f"{sigfig(run.ideal_torque.to('ft*lbf').m)}), ripple {sigfig(100 * run.ripple, 3)} %, "
+        f"mechanical efficiency {sigfig(run.mechanical_efficiency, 4)}",
+        f"  power: hydraulic {sigfig(run.hydraulic_power.to('hp').m)} hp, shaft {sigfig(run.shaft_power.to('hp').m)} "
+        f"hp, overall efficiency {sigfig(run.efficiency, 4)}",
+        f"  losses [hp]: {losses}; compression {sigfig(run.compression.to('hp').m, 3)}; "
+        f"energy balance closes to {'better' if abs(run.energy_balance) < 1e-4 else 'WORSE'} than 1e-4 of the input",
+    ])
+
+
+def study_table(rows: list[StudyRow], title: str):
+    """A study's rows as a Markdown table."""
+    records = [{"parameter": r.parameter, "value": f"{r.value:~.4g}" if hasattr(r.value, "units") else sigfig(r.value),
+                "mean torque [ft·lbf]": sigfig(r.mean_torque.to("ft*lbf").m, 5),
+                "ripple [%]": sigfig(100 * r.ripple, 3), "peak P [psi]": sigfig(r.max_pressure.to("psi").m, 4),
+                "least P [psi]": sigfig(r.min_pressure.to("psi").m, 4),
+                "mean flow [gpm]": sigfig(r.mean_supply_flow.to("gpm").m, 4),
+                "throttling [hp]": sigfig(r.throttling.to("hp").m, 3), "efficiency": sigfig(r.efficiency, 4)}
+               for r in rows]
+    return markdown(pd.DataFrame(records), title, index=False)
+
+
+def draw_valve_study(study: dict[str, list[StudyRow]], fig=None):
+    """Mean torque, ripple, peak pressure and throttling loss against each valve parameter."""
+    fig = fig or plt.figure(figsize=(12, 8))
+    axes = fig.subplots(4, len(study), sharey="row", squeeze=False)
+    units = {"valve_advance": "deg", "port_area": "in**2", "valve_overlap": "deg"}
+    for j, (name, rows) in enumerate(study.items()):
+        x = [r.value.to(units.get(name, str(r.value.units))).m for r in rows]
+        for i, (what, f) in enumerate((("mean torque [ft·lbf]", lambda r: r.mean_torque.to("ft*lbf").m),
+                                       ("ripple [%]", lambda r: 100 * r.ripple),
+                                       ("peak pressure [psi]", lambda r: r.max_pressure.to("psi").m),
+                                       ("throttling [hp]", lambda r: r.throttling.to("hp").m))):
+            axes[i, j].plot(x, [f(r) for r in rows], "o-")
+            axes[i, j].grid(True, alpha=0.3)
+            if j == 0:
+                axes[i, j].set_ylabel(what, fontsize=8)
+        axes[-1, j].set_xlabel(f"{name.replace('_', ' ')} [{units.get(name, '')}]")
+    fig.tight_layout()
+    return fig
+
+
+def draw_performance(maps: dict, pdm_motor, fig=None):
+    """The axial motor in the PDM's Figure 3 format at each temperature: (a) speed against flow for several
+    differential pressures, (b) mean torque against differential pressure; the 288-56-3 for comparison."""
+    fig = fig or plt.figure(figsize=(12, 4.5))
+    ax, bx = fig.subplots(1, 2)
+    styles = ("-", "--", ":")
+    for (label, mp), ls in zip(maps.items(), styles, strict=False):
+        dps = mp["differential_pressure"].to("psi").m
+        for j, dp in enumerate(dps):
+            ax.plot(mp["mean_supply_flow"].to("gpm").m[:, j], mp["rotary_speed"].to("rpm").m, ls=ls, color=f"C{j}",
+                    label=f"{sigfig(dp)} psi, {label}")
+        bx.plot(dps, mp["mean_torque"].to("ft*lbf").m.mean(axis=0), ls=ls, color="k", marker="o",
+                label=f"axial motor, {label}")
+    q = Q_(np.linspace(pdm_motor.flow_min.m, pdm_motor.flow_max.m, 20), "gpm")
+    ax.plot(q.m, pdm_motor.speed(q, pdm_motor.operating_differential_pressure).to("rpm").m, color="0.5", lw=2,
+            label=f"{pdm_motor.name} at {sigfig(pdm_motor.operating_differential_pressure.to('psi').m)} psi")
+    dp = Q_(np.linspace(0, pdm_motor.stall_differential_pressure.to("psi").m, 20), "psi")
+    bx.plot(dp.m, pdm_motor.torque(dp).to("ft*lbf").m, color="0.5", lw=2, label=pdm_motor.name)
+    ax.set(xlabel="flow rate [gpm]", ylabel="rotor speed [rpm]", title="(a) speed against flow")
+    bx.set(xlabel="differential pressure [psi]", ylabel="mean torque [ft·lbf]", title="(b) torque")
+    for a in (ax, bx):
+        a.grid(True, alpha=0.3)
+        a.legend(fontsize=6.5)
+    fig.tight_layout()
+    return fig
+
+
+def performance_table(maps: dict):
+    """Per temperature and operating point: speed, flow, torque and the three efficiencies."""
+    records = []
+    for label, mp in maps.items():
+        for i, n in enumerate(mp["rotary_speed"].to("rpm").m):
+            for j, dp in enumerate(mp["differential_pressure"].to("psi").m):
+                records.append({"water": label, "speed [rpm]": sigfig(n), "dp [psi]": sigfig(dp),
+                                "flow [gpm]": sigfig(mp["mean_supply_flow"].to("gpm").m[i, j], 4),
+                                "torque [ft·lbf]": sigfig(mp["mean_torque"].to("ft*lbf").m[i, j], 4),
+                                "volumetric": sigfig(mp["volumetric_efficiency"][i, j], 3),
+                                "mechanical": sigfig(mp["mechanical_efficiency"][i, j], 3),
+                                "overall": sigfig(mp["efficiency"][i, j], 3)})
+    return markdown(pd.DataFrame(records), "Performance of the axial motor", index=False)
