@@ -43,7 +43,8 @@ def baseline(model: cvm.MotorModel, periods: int):
         return np.concatenate([model.rhs_si(th - p, P[2 * k:2 * k + 2], op) for k, p in enumerate(phases)])
 
     y0 = np.tile([op["P_s"], op["P_e"]], model.modules)
-    sol = solve_ivp(rhs, (0.0, periods * period), y0, dense_output=True)
+    # Integrate one period beyond the one averaged, so that every module's phase-shifted period lies inside.
+    sol = solve_ivp(rhs, (0.0, (periods + 1) * period), y0, dense_output=True)
     x, w = np.polynomial.legendre.leggauss(8)
     edges = np.linspace((periods - 1) * period, periods * period, 241)
     th = np.concatenate([0.5 * (b - a) * x + 0.5 * (a + b) for a, b in zip(edges[:-1], edges[1:], strict=True)])
@@ -66,10 +67,10 @@ def main(run_map: bool = False):
     t_ours = time.perf_counter() - t0
     t_ours = min(t_ours, median_time(lambda: model.simulate(N, PS, PE, rtol=1e-6), repeat=3, number=1))
     t0 = time.perf_counter()
-    base_torque, nfev = baseline(model, run.periods)
+    base_torque, nfev = baseline(model, periods=2)  # the first period settles the start-up transient
     t_base = time.perf_counter() - t0
     ours = run.mean_torque.to("N*m").m
-    print(f"periodic steady state, 3 modules, 200 rpm, 600 psi ({run.periods} periods)")
+    print(f"periodic steady state, 3 modules, 200 rpm, 600 psi (pmcalc: {run.periods} period verified)")
     print(f"  pmcalc (Radau, exact Jacobian, rtol 1e-6): {t_ours:.3f} s, mean torque "
           f"{Q_(ours, 'N*m').to('ft*lbf').m:.3f} ft*lbf")
     print(f"  baseline (solve_ivp defaults, 6 chambers, no Jacobian, {nfev} evaluations): {t_base:.3f} s, mean "

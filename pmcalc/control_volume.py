@@ -30,6 +30,7 @@ The mechanics are those of chapter 3: the piston force of eq. (11) with the cham
 from __future__ import annotations
 
 import math
+import sys
 import time
 from concurrent.futures import Executor
 from dataclasses import dataclass, fields, replace
@@ -322,8 +323,15 @@ class MotorModel:
 
     # -- the solve ---------------------------------------------------------------------------------------------------
     def simulate(self, rotary_speed, supply_pressure, exhaust_pressure, *, rtol: float = 1e-6,
-                 periodic_tol: float = 1e-6, max_periods: int = 30, panels: int = 240) -> Run:
+                 periodic_tol: float = 1e-6, max_periods: int = 30, panels: int = 240, start=None,
+                 points: int = 3601) -> Run:
         """The periodic steady state at a constant rotor speed between a supply and an exhaust (absolute).
+
+        ``points`` is the number of angles of the returned arrays over a revolution (the means do not depend
+        on it: they are quadratures). ``start`` (a previous :class:`Run` of a nearby operating point)
+        warm-starts the periods from its chamber pressures at theta = 0; the periodicity is verified all
+        the same (a half-period whose swapped end state equals its start to ``periodic_tol``), so a warm
+        start can finish in one half-period.
 
         Raises SolverError when the integrator fails or the cycle-to-cycle change of the chamber
         pressures does not fall below ``periodic_tol`` of the differential pressure in ``max_periods``.
@@ -336,31 +344,54 @@ class MotorModel:
         P_s = float(arg(supply_pressure, "supply_pressure", "P_s", low=P_e))
         op = self.operating_point_si(omega, P_s, P_e)
         t0 = time.perf_counter()
-        sol, periods, change = self._periodic(op, rtol, periodic_tol, max_periods)
-        run = _evaluate(self, op, sol, panels)
+        y0 = None if start is None else np.asarray(start.start_state_si, dtype=float)
+        sol, periods, change = self._periodic(op, rtol, periodic_tol, max_periods, y0)
+        run = _evaluate(self, op, sol, panels, points)
         return replace(run, periods=periods, cycle_change=change, converged=True,
-                       solve_seconds=time.perf_counter() - t0)
+                       solve_seconds=time.perf_counter() - t0, start_state_si=tuple(sol.sol(np.array([0.0]))[:, 0]))
 
-    def _periodic(self, op, rtol, periodic_tol, max_periods):
-        period = self.period_si()
+    def _periodic(self, op, rtol, periodic_tol, max_periods, y0=None):
+        """Integrate half-periods until the state repeats. The return stroke mirrors the rise (the cam law, the
+        valves, the leakage are symmetric), so chamber A on the return is chamber B on the rise: the state after
+        half a period, its chambers swapped, is the next start; periodic when it equals the current start."""
+        beta = self.period_si() / 2
         dp = op["P_s"] - op["P_e"]
         atol = 1e-9 * dp
-        y = np.array([op["P_s"], op["P_e"]])
+        # Cold start: chamber A at the supply, B at the exhaust, as the valves set them at theta = 0.
+        warm = y0 is not None
+        y = np.array([op["P_s"], op["P_e"]]) if not warm else np.clip(y0, op["P_e"] - dp, op["P_s"] + 10 * dp)
         change = math.inf
         rhs, jac = self.system_si(op)
-        for k in range(1, max_periods + 1):
-            sol = solve_ivp(rhs, (0.0, period), y, method="Radau", jac=jac, rtol=rtol, atol=atol, dense_output=True)
+        for k in range(1, 2 * max_periods + 1):
+            sol = solve_ivp(rhs, (0.0, beta), y, method="Radau", jac=jac, rtol=rtol, atol=atol, dense_output=True)
             if not sol.success:
                 raise SolverError(f"the chamber pressures could not be integrated ({sol.message}); check "
                                   "port_area, dead_volume and the pressures")
-            end = sol.y[:, -1]
+            end = sol.y[::-1, -1]  # swapped: the start of the next half-period
             change = float(np.max(np.abs(end - y)) / dp)
             y = end
-            if change < periodic_tol and k >= 2:
-                return sol, k, change
+            if change < periodic_tol and (k >= 2 or warm):
+                return _FullPeriod(sol.sol, beta), (k + 1) // 2, change
         raise SolverError(f"no periodic steady state after {max_periods} periods: the chamber pressures still "
-                          f"changed by {sigfig(change, 3)} of the differential pressure over the last one "
+                          f"changed by {sigfig(change, 3)} of the differential pressure over the last half "
                           f"(tolerance {periodic_tol}); check port_area, valve timing and rtol")
+
+
+class _FullPeriod:
+    """The periodic solution over a whole period from its first half: on the return the chambers swap."""
+
+    def __init__(self, half, beta):
+        self.half, self.beta = half, beta
+
+    def sol(self, th):
+        th = np.asarray(th, dtype=float)
+        first = th < self.beta
+        a = self.half(np.where(first, th, th - self.beta))
+        return np.where(first, a, a[::-1])
+
+    @property
+    def y(self):
+        return self.half(np.array([0.0, self.beta]))
 
 
 def _op_args(op):
@@ -393,6 +424,9 @@ class Run:
     cycle_change: float = math.nan
     converged: bool = False
     solve_seconds: float = math.nan
+    start_state_si: tuple = ()  # the chamber pressures (Pa) at theta = 0 of the periodic state: a warm start
+    mean_exhaust_flow: pint.Quantity = Q_(math.nan, "gpm")
+    mean_compressibility_flow: pint.Quantity = Q_(math.nan, "gpm")
 
     @property
     def cavitation(self) -> bool:
@@ -424,7 +458,7 @@ class Run:
         return float(rest / self.hydraulic_power)
 
 
-def _evaluate(model: MotorModel, op: dict, sol, panels: int) -> Run:
+def _evaluate(model: MotorModel, op: dict, sol, panels: int, points: int | None = None) -> Run:
     """Means by composite Gauss-Legendre quadrature over the dense solution; arrays for the figures."""
     period = model.period_si()
     edges = model.edges_si()
@@ -443,7 +477,7 @@ def _evaluate(model: MotorModel, op: dict, sol, panels: int) -> Run:
     mean = {k: float(np.sum(wts * v)) for k, v in terms.items()}
     omega, m = op["omega"], model.modules
     # Arrays over one motor revolution for the figures: uniform grid, the modules phase-shifted.
-    grid = np.linspace(0.0, 2 * math.pi, 3601)
+    grid = np.linspace(0.0, 2 * math.pi, 3601 if points is None else points)
     phases = np.arange(m) * (period / 2) / m
     per_module = [instantaneous_si(model, op, sol, np.mod(grid - p, period)) for p in phases]
     torque = sum(t["torque"] for t in per_module)
@@ -464,6 +498,8 @@ def _evaluate(model: MotorModel, op: dict, sol, panels: int) -> Run:
         vapour_pressure=result(op["vapour_pressure"], "p_v"),
         ideal_flow=result(m * D * omega / (2 * math.pi), "Q"),
         ideal_torque=result(m * dp * D / (2 * math.pi), "T_bar"),
+        mean_exhaust_flow=result(m * mean["exhaust_flow"], "Q"),
+        mean_compressibility_flow=result(m * mean["compressibility_flow"], "Q"),
     )
 
 
@@ -498,40 +534,52 @@ def instantaneous_si(model: MotorModel, op: dict, sol, th) -> dict:
     # from the pressures and volumes alone, so the energy balance also checks the solution, not only algebra.
     compression = -(P_A**2 * dV_A + P_B**2 * dV_B) * omega / (2 * op["beta"])
     kinetic = mod.piston_mass_si * zdd * mod.cam.velocity_si(th) * omega  # d(m zdot^2/2)/dt, zero over a cycle
+    # What the chambers' water takes up by compression, V/beta dP/dt, in its cycle mean -P/beta dV/dt (by parts).
+    compressibility = -(P_A * dV_A + P_B * dV_B) * omega / op["beta"]
     return dict(P_A=P_A, P_B=P_B, supply_flow=supply, force=force, torque=torque, hydraulic=hydraulic,
-                throttling=throttling, leakage=leakage, friction=friction, compression=compression + kinetic)
+                throttling=throttling, leakage=leakage, friction=friction, compression=compression + kinetic,
+                exhaust_flow=exhaust_out, compressibility_flow=compressibility)
 
 
-def _solve_point(args):
-    model, n, ps, pe = args
-    run = model.simulate(Q_(n, "rpm"), Q_(ps, "psi"), Q_(pe, "psi"))
-    return (run.mean_torque.to("ft*lbf").m, run.mean_supply_flow.to("gpm").m, run.efficiency,
-            run.min_pressure.to("psi").m, run.volumetric_efficiency, run.mechanical_efficiency)
+def _solve_column(args):
+    """One supply pressure at every speed, each solve warm-started from the last (a column of the map)."""
+    model, speeds, ps, pe, rtol = args
+    out, last = [], None
+    for n in speeds:
+        last = model.simulate(Q_(n, "rpm"), Q_(ps, "psi"), Q_(pe, "psi"), start=last, rtol=rtol,
+                              periodic_tol=max(1e-6, 10 * rtol), points=61)
+        out.append((last.mean_torque.to("ft*lbf").m, last.mean_supply_flow.to("gpm").m, last.efficiency,
+                    last.min_pressure.to("psi").m, last.volumetric_efficiency, last.mechanical_efficiency))
+    return out
 
 
 def operating_map(model: MotorModel, rotary_speeds, supply_pressures, exhaust_pressure,
-                  executor: Executor | None = None, progress: bool = False):
+                  executor: Executor | None = None, progress: bool | None = None, rtol: float = 1e-5):
     """Solve a grid of operating points (speed x supply pressure); ``executor`` is any
     ``concurrent.futures.Executor`` (a process pool, or a Dask cluster's ``get_executor()``).
 
     Returns a dict of arrays (shape speeds x pressures): mean torque (ft*lbf), mean supply flow (gpm), the
     overall, volumetric and mechanical efficiencies, the least chamber pressure (psi); and the grid.
-    ``progress=True`` shows a text progress bar (for interactive sweeps; the book leaves it off).
+    ``progress`` shows a text progress line: by default when the output is a terminal (an interactive sweep),
+    never in the book build or a test; ``progress=True`` asks for it in a notebook. The solver
+    tolerance is ``rtol`` (1e-5: the chapter's convergence table shows the means unchanged to 5 digits).
     """
     given = rotary_speeds if isinstance(rotary_speeds, pint.Quantity) else Q_(np.asarray(rotary_speeds, float), "rpm")
     speeds = np.atleast_1d(np.asarray(speed(given)) * 60 / (2 * math.pi))  # rpm
     pe = float(Q_(arg(exhaust_pressure, "exhaust_pressure", "P_e"), "Pa").to("psi").m)
     pressures = np.atleast_1d(Q_(arg(supply_pressures, "supply_pressures", "P_s"), "Pa").to("psi").m)
-    jobs = [(model, float(n), float(p), pe) for n in speeds for p in pressures]
+    # A job is a column (one supply pressure, every speed) so that each solve warm-starts from its neighbour.
+    jobs = [(model, [float(n) for n in speeds], float(p), pe, rtol) for p in pressures]
     runner = executor.map if executor is not None else map
-    results = []
-    for k, r in enumerate(runner(_solve_point, jobs), start=1):
-        results.append(r)
+    progress = sys.stdout.isatty() if progress is None else progress
+    columns = []
+    for k, col in enumerate(runner(_solve_column, jobs), start=1):
+        columns.append(col)
         if progress:
-            print(f"\roperating map: {k}/{len(jobs)} points", end="", flush=True)
+            print(f"\roperating map: {k * len(speeds)}/{len(jobs) * len(speeds)} points", end="", flush=True)
     if progress:
         print()
-    arr = np.array(results).reshape(len(speeds), len(pressures), 6)
+    arr = np.array(columns).transpose(1, 0, 2)  # (speeds, pressures, quantities)
     return {"rotary_speed": Q_(speeds, "rpm"), "supply_pressure": Q_(pressures, "psi"),
             "differential_pressure": Q_(pressures - pe, "psi"),
             "mean_torque": Q_(arr[..., 0], "ft*lbf"), "mean_supply_flow": Q_(arr[..., 1], "gpm"),

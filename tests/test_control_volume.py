@@ -41,7 +41,7 @@ def test_a_closed_chamber_follows_eq_19(model):
 
 
 def test_periodic_steady_state_is_verified(run):
-    assert run.converged and run.periods >= 2 and run.cycle_change < 1e-6
+    assert run.converged and run.periods >= 1 and run.cycle_change < 1e-6
 
 
 def test_energy_is_conserved(run):
@@ -49,6 +49,22 @@ def test_energy_is_conserved(run):
     assert abs(run.energy_balance) < 1e-3
     assert all(v.m >= 0 for v in run.losses.values())
     assert run.efficiency < run.mechanical_efficiency * run.volumetric_efficiency + 0.01
+
+
+def test_mass_is_conserved_over_a_cycle(run):
+    # Supply in less exhaust out is what the chambers' water took up by compression: zero only for an
+    # incompressible fluid; in the cycle mean it is -P/beta dV/dt (by parts), from the pressures alone.
+    net = (run.mean_supply_flow - run.mean_exhaust_flow).to("gpm").m
+    assert net == pytest.approx(run.mean_compressibility_flow.to("gpm").m, abs=1e-5 * run.mean_supply_flow.m)
+
+
+def test_a_warm_start_converges_in_one_verified_period(model, run):
+    again = model.simulate(N, PS, PE, start=run)
+    assert again.periods == 1 and again.cycle_change < 1e-6
+    assert again.mean_torque.m == pytest.approx(run.mean_torque.m, rel=1e-6)
+    nearby = model.simulate(Q_(210, "rpm"), PS, PE, start=run)
+    cold = model.simulate(Q_(210, "rpm"), PS, PE)
+    assert nearby.mean_torque.m == pytest.approx(cold.mean_torque.m, rel=1e-6)
 
 
 def test_mass_is_conserved(model, run):

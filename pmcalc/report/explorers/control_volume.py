@@ -64,9 +64,10 @@ class ControlVolumeExplorer(Explorer):
         c = self.controls
         pe = design()["exhaust_pressure"].value
         try:
+            # Warm-started from the last solution: a small move of a control converges in one verified period.
             self.result = self._model().simulate(Q_(c["rotary_speed"].value, "rpm"),
                                                  pe + Q_(c["differential_pressure"].value, "psi"), pe,
-                                                 rtol=self.rtol, periodic_tol=1e-4)
+                                                 rtol=self.rtol, periodic_tol=1e-4, start=self.result)
             self.error = ""
         except (ValueError, SolverError) as exc:
             self.result, self.error = None, str(exc)

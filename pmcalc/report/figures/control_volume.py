@@ -76,7 +76,7 @@ def figure14_summary(model: MotorModel, run: Run) -> str:
     """The key numbers of Figure 14 (3-4 significant digits)."""
     losses = ", ".join(f"{k} {sigfig(v.to('hp').m, 3)}" for k, v in run.losses.items())
     return "\n".join([
-        f"Figure 14 summary: {model.modules} modules, periodic steady state in {run.periods} periods "
+        f"Figure 14 summary: {model.modules} modules, periodic steady state in {run.periods} period(s) "
         f"(cycle-to-cycle change {'below' if run.cycle_change < 1e-6 else 'ABOVE'} 1e-6 of dp)",
         f"  chamber pressure {sigfig(run.min_pressure.to('psi').m)} to {sigfig(run.max_pressure.to('psi').m)} psi "
         f"(vapour pressure {sigfig(run.vapour_pressure.to('psi').m, 3)} psi; cavitation: "
@@ -159,7 +159,7 @@ def performance_table(maps: dict):
         for i, n in enumerate(mp["rotary_speed"].to("rpm").m):
             for j, dp in enumerate(mp["differential_pressure"].to("psi").m):
                 records.append({"water": label, "speed [rpm]": sigfig(n), "dp [psi]": sigfig(dp),
-                                "flow [gpm]": sigfig(mp["mean_supply_flow"].to("gpm").m[i, j], 4),
+                                "flow [gpm]": sigfig(mp["mean_supply_flow"].to("gpm").m[i, j], 3),
                                 "torque [ft·lbf]": sigfig(mp["mean_torque"].to("ft*lbf").m[i, j], 4),
                                 "volumetric": sigfig(mp["volumetric_efficiency"][i, j], 3),
                                 "mechanical": sigfig(mp["mechanical_efficiency"][i, j], 3),
