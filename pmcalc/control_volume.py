@@ -183,9 +183,15 @@ class MotorModel:
             "C_d": float(number(self.discharge_coefficient, "discharge_coefficient", "C_d", high=1.0,
                                 high_inclusive=True)),
             "p_cr": float(arg(self.orifice_transition, "orifice_transition", "p_cr")),
-            "T_f": float(arg(self.temperature, "temperature", "T_f")),
+            # The liquid range of the water properties (pmcalc.fluid): 0 C to 370 C.
+            "T_f": float(arg(self.temperature, "temperature", "T_f", low=273.15, low_inclusive=True, high=643.15,
+                             high_inclusive=True)),
         }
         beta = math.pi / self.module.cam.harmonics
+        if si["theta_r"] > (beta + si["theta_o"]) / 2:
+            raise ValueError(f"port_ramp = {sigfig(math.degrees(si['theta_r']))} deg is outside the valid range "
+                             f"(0, {sigfig(math.degrees((beta + si['theta_o']) / 2))}] deg: a port must open fully "
+                             "before it closes again (half its open window)")
         for name, key in (("valve_advance", "theta_a"), ("valve_overlap", "theta_o")):
             if abs(si[key]) >= beta / 2:
                 raise ValueError(f"{name} = {sigfig(math.degrees(si[key]))} deg is outside the valid range "
@@ -212,11 +218,12 @@ class MotorModel:
         module = AxialModule.from_geometry(cam(a["law"], a["stroke"], a["cam_radius"], a["harmonics"]),
                                            a["liner_bore"], a["rotor_diameter"], a["piston_mass"], a["friction"])
         n = c["modules"] if modules is None else modules
-        return cls(module=module, modules=int(np.asarray(number(n, "modules", "n_p"))),
+        return cls(module=module, modules=count(n, "modules"),
                    dead_volume=c["dead_volume"], clearance=c["clearance"], piston_length=c["piston_length"],
                    gland_length=c["gland_length"], liner_bore=a["liner_bore"], rotor_diameter=a["rotor_diameter"],
                    port_area=c["port_area"], port_ramp=c["port_ramp"], valve_advance=c["valve_advance"],
-                   valve_overlap=c["valve_overlap"], discharge_coefficient=float(c["discharge_coefficient"].m),
+                   valve_overlap=c["valve_overlap"],
+                   discharge_coefficient=float(number(c["discharge_coefficient"], "discharge_coefficient", "C_d")),
                    orifice_transition=c["orifice_transition"], temperature=c["temperature"])
 
     def with_(self, **changes) -> MotorModel:
@@ -271,10 +278,11 @@ class MotorModel:
     def operating_point_si(self, omega: float, P_s: float, P_e: float) -> dict:
         """Water at the mean pressure, the leakage conductances, and the pressures (SI floats)."""
         si = self.parameters_si
-        try:
-            water_si(si["T_f"], P_e)
-        except ValueError as exc:
-            raise ValueError(f"exhaust_pressure = {sigfig(Q_(P_e, 'Pa').to('psi').m)} psi: {exc}") from None
+        for name, p in (("exhaust_pressure", P_e), ("supply_pressure", P_s)):
+            try:
+                water_si(si["T_f"], p)
+            except ValueError as exc:
+                raise ValueError(f"{name} = {sigfig(Q_(p, 'Pa').to('psi').m)} psi: {exc}") from None
         w = water_si(si["T_f"], 0.5 * (P_s + P_e))
         c, mu = si["c_r"], w.viscosity
         # Laminar annular leakage: pi d c^3 / (12 mu L) per unit pressure difference.
@@ -336,6 +344,15 @@ class MotorModel:
         Raises SolverError when the integrator fails or the cycle-to-cycle change of the chamber
         pressures does not fall below ``periodic_tol`` of the differential pressure in ``max_periods``.
         """
+        for name, value, ok in (("rtol", rtol, 0 < rtol < 0.1), ("periodic_tol", periodic_tol, 0 < periodic_tol < 1),
+                                ("max_periods", max_periods, isinstance(max_periods, int) and max_periods >= 1),
+                                ("panels", panels, isinstance(panels, int) and panels >= 2),
+                                ("points", points, isinstance(points, int) and points >= 3)):
+            if not ok:
+                raise ValueError(f"{name} = {value!r} is outside the valid range (rtol and periodic_tol in (0, 0.1) "
+                                 "and (0, 1); max_periods >= 1, panels >= 2 and points >= 3 integers)")
+        if start is not None and not isinstance(start, Run):
+            raise TypeError(f"start = {start!r} must be a previous Run or None")
         omega = float(speed(rotary_speed))
         if omega <= 0:
             raise ValueError(f"rotary_speed = {sigfig(Q_(omega, 'rad/s').to('rpm').m)} rpm is outside the valid "
@@ -359,7 +376,7 @@ class MotorModel:
         atol = 1e-9 * dp
         # Cold start: chamber A at the supply, B at the exhaust, as the valves set them at theta = 0.
         warm = y0 is not None
-        y = np.array([op["P_s"], op["P_e"]]) if not warm else np.clip(y0, op["P_e"] - dp, op["P_s"] + 10 * dp)
+        y = np.array([op["P_s"], op["P_e"]]) if not warm else np.clip(y0, 1.0, op["P_s"] + 10 * dp)
         change = math.inf
         rhs, jac = self.system_si(op)
         for k in range(1, 2 * max_periods + 1):
@@ -522,9 +539,10 @@ def instantaneous_si(model: MotorModel, op: dict, sol, th) -> dict:
     leak_ab = op["G_ab"] * (P_A - P_B)
     leak_gA, leak_gB = op["G_g"] * (P_A - P_e), op["G_g"] * (P_B - P_e)
     supply = q_sA + q_sB  # volume flow in from the supply (per module)
-    # Powers per module (W): the flow enthalpy in from the supply less that out to the exhaust, for a liquid p Q.
+    # Powers per module (W). The hydraulic input is dp Q_s, the supply flow across the motor's differential
+    # pressure (the convention of a PDM's rating and of chapter 2), which does not depend on the absolute level.
     exhaust_out = -(q_eA + q_eB) + leak_gA + leak_gB
-    hydraulic = P_s * supply - P_e * exhaust_out
+    hydraulic = (P_s - P_e) * supply
     throttling = ((P_s - P_A) * q_sA + (P_e - P_A) * q_eA + (P_s - P_B) * q_sB + (P_e - P_B) * q_eB)
     leakage = (P_A - P_B) * leak_ab + (P_A - P_e) * leak_gA + (P_B - P_e) * leak_gB
     friction = (ideal_torque - torque) * omega
@@ -536,6 +554,9 @@ def instantaneous_si(model: MotorModel, op: dict, sol, th) -> dict:
     kinetic = mod.piston_mass_si * zdd * mod.cam.velocity_si(th) * omega  # d(m zdot^2/2)/dt, zero over a cycle
     # What the chambers' water takes up by compression, V/beta dP/dt, in its cycle mean -P/beta dV/dt (by parts).
     compressibility = -(P_A * dV_A + P_B * dV_B) * omega / op["beta"]
+    # With the input dp Q_s, the exhaust's share of the compressed water, P_e (Q_s - Q_e), joins the compression
+    # term: together an O(dp/beta) remainder of the input, of either sign.
+    compression = compression - P_e * compressibility
     return dict(P_A=P_A, P_B=P_B, supply_flow=supply, force=force, torque=torque, hydraulic=hydraulic,
                 throttling=throttling, leakage=leakage, friction=friction, compression=compression + kinetic,
                 exhaust_flow=exhaust_out, compressibility_flow=compressibility)
@@ -569,6 +590,8 @@ def operating_map(model: MotorModel, rotary_speeds, supply_pressures, exhaust_pr
     pe = float(Q_(arg(exhaust_pressure, "exhaust_pressure", "P_e"), "Pa").to("psi").m)
     pressures = np.atleast_1d(Q_(arg(supply_pressures, "supply_pressures", "P_s"), "Pa").to("psi").m)
     # A job is a column (one supply pressure, every speed) so that each solve warm-starts from its neighbour.
+    if speeds.size == 0 or pressures.size == 0:
+        raise ValueError(f"rotary_speeds ({speeds.size}) and supply_pressures ({pressures.size}) must not be empty")
     jobs = [(model, [float(n) for n in speeds], float(p), pe, rtol) for p in pressures]
     runner = executor.map if executor is not None else map
     progress = sys.stdout.isatty() if progress is None else progress
@@ -633,12 +656,19 @@ def valve_study(model: MotorModel, rotary_speed, supply_pressure, exhaust_pressu
     return out
 
 
-def recommended_valves(study: dict[str, list[StudyRow]], max_ripple: float | None = None) -> dict:
-    """Per parameter, the value of the highest overall efficiency whose torque ripple is at most ``max_ripple``
-    (default: the least ripple found, plus 5 %): the valve design the rest of the report uses."""
+def recommended_valves(study: dict[str, list[StudyRow]], model: MotorModel, min_gain: float = 0.005,
+                       max_ripple: float | None = None) -> dict:
+    """Per parameter, the value of the highest overall efficiency among those whose torque ripple is at most
+    ``max_ripple`` (default: the least ripple of the sweep plus 5 percentage points), kept only if it beats the
+    model's own value by more than ``min_gain`` in efficiency (smaller gains are within the model's sensitivity
+    to its orifice transition): the valve design the rest of the report uses."""
     best = {}
     for name, rows in study.items():
         limit = (min(r.ripple for r in rows) + 0.05) if max_ripple is None else max_ripple
         ok = [r for r in rows if r.ripple <= limit] or rows
-        best[name] = max(ok, key=lambda r: r.efficiency).value
+        top = max(ok, key=lambda r: r.efficiency)
+        current = getattr(model, name)
+        here = [r for r in rows if abs((r.value - current).m) < 1e-12]
+        keep = here and top.efficiency - here[0].efficiency <= min_gain
+        best[name] = current if keep else top.value
     return best

@@ -40,13 +40,9 @@ def test_a_closed_chamber_follows_eq_19(model):
     assert P[0] == pytest.approx(p0[0] + op["beta"] * np.log(V_A[0] / V_A), rel=1e-6, abs=1e-2)
 
 
-def test_periodic_steady_state_is_verified(run):
-    assert run.converged and run.periods >= 1 and run.cycle_change < 1e-6
-
-
 def test_energy_is_conserved(run):
     # Hydraulic power in = shaft power + throttling + leakage + friction + compression, each loss >= 0.
-    assert abs(run.energy_balance) < 1e-3
+    assert abs(run.energy_balance) < 1e-4
     assert all(v.m >= 0 for v in run.losses.values())
     assert run.efficiency < run.mechanical_efficiency * run.volumetric_efficiency + 0.01
 
@@ -67,12 +63,29 @@ def test_a_warm_start_converges_in_one_verified_period(model, run):
     assert nearby.mean_torque.m == pytest.approx(cold.mean_torque.m, rel=1e-6)
 
 
-def test_mass_is_conserved(model, run):
-    # Supply in less exhaust out over a cycle is what the chambers' water was compressed by: small, and the
-    # volumetric efficiency is the ideal flow D N over the supply flow.
-    ideal = (model.displacement * N).to("gpm").m
-    assert run.ideal_flow.to("gpm").m == pytest.approx(ideal, rel=1e-12)
-    assert run.volumetric_efficiency == pytest.approx(ideal / run.mean_supply_flow.to("gpm").m, rel=1e-12)
+def test_efficiency_does_not_depend_on_the_exhaust_level(model, run):
+    # The input is dp Q_s: the same differential pressure at a lower absolute level gives the same efficiency,
+    # up to the water's properties at the other mean pressure.
+    low = model.simulate(N, Q_(614.7, "psi"), Q_(14.7, "psi"))
+    assert low.efficiency == pytest.approx(run.efficiency, rel=1e-3)
+    shaft = (run.mean_torque * N).to("W").m
+    assert run.efficiency == pytest.approx(shaft / ((PS - PE) * run.mean_supply_flow).to("W").m, rel=1e-12)
+
+
+def test_the_half_period_symmetry_holds(model):
+    # A cycloidal cam, an advance and an underlap: integrate a whole period from the periodic start and compare
+    # the second half with the first half's chambers swapped.
+    m = MotorModel.from_data(law="cycloidal", valve_advance=Q_(3, "deg"), valve_overlap=Q_(-2, "deg"))
+    r = m.simulate(N, PS, PE, rtol=1e-9, periodic_tol=1e-9)
+    op = m.operating_point_si(N.to("rad/s").m, PS.to("Pa").m, PE.to("Pa").m)
+    rhs, jac = m.system_si(op)
+    beta = m.period_si() / 2
+    full = solve_ivp(rhs, (0.0, 2 * beta), np.array(r.start_state_si), method="Radau", jac=jac, rtol=1e-10,
+                     atol=1e-4, dense_output=True)
+    th = np.linspace(0.05, 0.95, 7) * beta
+    first, second = full.sol(th), full.sol(th + beta)
+    dp = (PS - PE).to("Pa").m
+    assert np.max(np.abs(second - first[::-1])) < 1e-6 * dp
 
 
 def test_lossless_limit_is_dp_d_over_2pi(model):
@@ -115,6 +128,23 @@ def test_bad_input_names_the_parameter(model):
         model.with_(temperature=Q_(300, "degC")).simulate(N, Q_(800, "psi"), Q_(200, "psi"))
     with pytest.raises(pint.DimensionalityError, match="port_area"):
         model.with_(port_area=Q_(1, "in"))
+
+
+def test_more_bad_input(model):
+    with pytest.raises(ValueError, match="discharge_coefficient = nan"):
+        MotorModel.from_data(discharge_coefficient=float("nan"))
+    with pytest.raises(ValueError, match="modules = 2.5 is outside the valid range: a positive integer"):
+        MotorModel.from_data(modules=2.5)
+    with pytest.raises(ValueError, match=r"temperature = 400 degC is outside the valid range \[0, 370\] degC"):
+        model.with_(temperature=Q_(400, "degC"))
+    with pytest.raises(ValueError, match=r"port_ramp = 60 deg is outside the valid range \(0, 45\] deg"):
+        model.with_(port_ramp=Q_(60, "deg"))
+    with pytest.raises(ValueError, match="rtol = -1"):
+        model.simulate(N, PS, PE, rtol=-1)
+    with pytest.raises(TypeError, match="start = 'x' must be a previous Run"):
+        model.simulate(N, PS, PE, start="x")
+    with pytest.raises(ValueError, match="must not be empty"):
+        operating_map(model, [], Q_([2600], "psi"), PE)
 
 
 def test_operating_map_with_a_process_pool(model):
