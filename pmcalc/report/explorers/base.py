@@ -73,3 +73,14 @@ class Explorer:
         if self._draw:
             self._render()
         display(self.widget)
+
+
+def html_table(rows) -> str:
+    """The readout: (label, value) rows as a small HTML table."""
+    cells = "".join(f"<tr><td>{k}</td><td>{v}</td></tr>" for k, v in rows)
+    return f"<table style='margin-left:2em'>{cells}</table>"
+
+
+def html_error(text: str) -> str:
+    """The readout when the controls give no solution: the model's message, in red."""
+    return f"<p style='margin-left:2em;color:crimson'>{text}</p>"

@@ -19,7 +19,7 @@ from ... import forces
 from ...axial_module import AxialModule, Motor, StartUp, TorqueStats, design
 from ...core.units import Q_, sigfig
 from ...kinematics import LAWS, cam, law_title
-from .base import LAYOUT, STYLE, Explorer, slider
+from .base import LAYOUT, STYLE, Explorer, html_error, html_table, slider
 
 
 @dataclass(frozen=True)
@@ -94,7 +94,7 @@ class CamExplorer(Explorer):
 
     def _html(self) -> str:
         if self.result is None:
-            return f"<p style='margin-left:2em;color:crimson'>{self.error}</p>"
+            return html_error(self.error)
         r = self.result
         rows = [
             ("max pressure angle", f"{r.max_pressure_angle.to('deg').m:.1f} deg"),
@@ -107,8 +107,7 @@ class CamExplorer(Explorer):
             ("start-up", "starts from every angle" if r.start.can_start else
              f"cannot start from {r.start.blocked.to('deg').m:.1f} deg per revolution"),
         ]
-        cells = "".join(f"<tr><td>{k}</td><td>{v}</td></tr>" for k, v in rows)
-        return f"<table style='margin-left:2em'>{cells}</table>"
+        return html_table(rows)
 
     def _plot(self):
         for ax in self.axes:

@@ -12,7 +12,7 @@ from dataclasses import replace
 
 from ...control_volume import MotorModel, Run, SolverError, design
 from ...core.units import Q_, sigfig
-from .base import Explorer, slider
+from .base import Explorer, html_error, html_table, slider
 
 
 class ControlVolumeExplorer(Explorer):
@@ -87,7 +87,7 @@ class ControlVolumeExplorer(Explorer):
 
     def _html(self) -> str:
         if self.result is None:
-            return f"<p style='margin-left:2em;color:crimson'>{self.error}</p>"
+            return html_error(self.error)
         r = self.result
         rows = [("mean torque", f"{r.mean_torque.to('ft*lbf').m:.1f} ft&middot;lbf (ripple {100 * r.ripple:.1f} %)"),
                 ("mean supply flow", f"{r.mean_supply_flow.to('gpm').m:.2f} gpm"),
@@ -95,8 +95,7 @@ class ControlVolumeExplorer(Explorer):
                                f"{100 * r.mechanical_efficiency:.1f} %, overall {100 * r.efficiency:.1f} %"),
                 ("chamber pressure", f"{r.min_pressure.to('psi').m:.0f} to {r.max_pressure.to('psi').m:.0f} psi"
                                      + (" (below the vapour pressure!)" if r.cavitation else ""))]
-        cells = "".join(f"<tr><td>{k}</td><td>{v}</td></tr>" for k, v in rows)
-        return f"<table style='margin-left:2em'>{cells}</table>"
+        return html_table(rows)
 
     def summary(self) -> str:
         if self.result is None:

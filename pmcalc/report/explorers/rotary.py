@@ -19,7 +19,7 @@ import numpy as np
 from ...axial_module import Motor
 from ...core.units import Q_, sigfig
 from ...rotary import MotorStats, RotaryModule, design, motor_stats
-from .base import Explorer, slider
+from .base import Explorer, html_error, html_table, slider
 
 
 @dataclass(frozen=True)
@@ -120,7 +120,7 @@ class RotaryExplorer(Explorer):
 
     def _html(self) -> str:
         if self.result is None:
-            return f"<p style='margin-left:2em;color:crimson'>{self.error}</p>"
+            return html_error(self.error)
         r = self.result
         m = r.module
         rows = [
@@ -134,8 +134,7 @@ class RotaryExplorer(Explorer):
             ("two modules", f"mean {r.two_modules.mean.to('ft*lbf').m:.1f}, rms {r.two_modules.rms.to('ft*lbf').m:.1f} "
                             f"ft&middot;lbf, ripple {100 * r.two_modules.ripple:.1f} %"),
         ]
-        cells = "".join(f"<tr><td>{k}</td><td>{v}</td></tr>" for k, v in rows)
-        return f"<table style='margin-left:2em'>{cells}</table>"
+        return html_table(rows)
 
     def summary(self) -> str:
         """The configurator's numbers as text (3-4 significant digits)."""
