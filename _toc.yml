@@ -14,6 +14,7 @@ parts:
       - file: chapters/03_piston_motors
       - file: chapters/04_control_volume
       - file: chapters/05_rotary_module
+      - file: chapters/06_conclusions
   - caption: Sources
     chapters:
       - file: chapters/bibliography

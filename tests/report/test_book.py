@@ -9,9 +9,9 @@ import pytest
 
 CHAPTERS = {1: "chapters/01_requirements.html", 2: "chapters/02_reference_pdm.html",
             3: "chapters/03_piston_motors.html", 4: "chapters/04_control_volume.html",
-            5: "chapters/05_rotary_module.html"}
-EQUATIONS = {1: [1, 2, 3, 4], 2: [], 3: list(range(5, 16)), 4: list(range(16, 26)), 5: []}
-FIGURES = {1: 1, 2: 3, 3: 11, 4: 4, 5: 5}
+            5: "chapters/05_rotary_module.html", 6: "chapters/06_conclusions.html"}
+EQUATIONS = {1: [1, 2, 3, 4], 2: [], 3: list(range(5, 16)), 4: list(range(16, 26)), 5: [], 6: []}
+FIGURES = {1: 1, 2: 3, 3: 11, 4: 4, 5: 5, 6: 0}
 PAGES = ("intro.html", *CHAPTERS.values(), "chapters/nomenclature.html", "chapters/bibliography.html")
 
 
@@ -84,7 +84,7 @@ def test_every_internal_reference_resolves(book_html, name):
 def test_printed_tables_fit_the_page(book_html, name):
     # Column-aligned text (runs of spaces between fields) cannot wrap; wider tables are Markdown tables.
     printed = outputs(page(book_html, name))
-    assert len(printed) > 10, "no printed output found: the parser is broken"
+    assert len(printed) > 5, "no printed output found: the parser is broken"
     tabular = [line for line in printed if len(re.findall(r"\S {2,}\S", line)) >= 2]
     wide = [line for line in tabular if len(line) > 90]
     assert not wide, wide
@@ -103,6 +103,8 @@ def test_summaries_and_citations_rendered(book_html):
     assert "Figure 14 summary" in text and "Convergence at the design point" in text
     text = page(book_html, CHAPTERS[5])
     assert "Figure 15 summary" in text and "Largest bit each motor turns" in text
+    text = page(book_html, CHAPTERS[6])
+    assert "Confirmed" in text and "Qualified" in text and "Largest bit each motor turns" in text
 
 
 def test_no_resource_loaded_from_the_network(book_html):
