@@ -1,12 +1,11 @@
 """The figures draw what the models computed: each is drawn with Agg (tests/conftest.py) and its data read back."""
 
-import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 
 from pmcalc import Q_, cam_design, pdm
 from pmcalc import requirements as req
-from pmcalc.axial_module import Motor, design, design_module, phasing_study
+from pmcalc.axial_module import Motor, design, phasing_study
 from pmcalc.core.data import load_pdm_survey, rocks
 from pmcalc.housing import Entry, housing_comparison
 from pmcalc.pdm_capability import survey_points
@@ -17,17 +16,6 @@ from pmcalc.report.figures import torque as tf
 from pmcalc.swashplate import design_motor, ripple_sweep
 
 DP, SPEED = Q_(600, "psi"), Q_(200, "rpm")
-
-
-@pytest.fixture(autouse=True)
-def close_figures():
-    yield
-    plt.close("all")
-
-
-@pytest.fixture(scope="module")
-def module():
-    return design_module()
 
 
 def lines(ax):

@@ -3,27 +3,15 @@
 import math
 import re
 
-import matplotlib.pyplot as plt
 import pytest
 
 from pmcalc import Q_, forces
-from pmcalc.axial_module import Motor, design, design_module
+from pmcalc.axial_module import Motor, design
 from pmcalc.core.data import load_parameters
 from pmcalc.core.units import sigfig
 from pmcalc.report.figures import schematics as sf
 
 DP, SPEED = Q_(600, "psi"), Q_(1500, "rpm")
-
-
-@pytest.fixture(autouse=True)
-def close_figures():
-    yield
-    plt.close("all")
-
-
-@pytest.fixture(scope="module")
-def module():
-    return design_module()
 
 
 @pytest.fixture(scope="module")
