@@ -29,7 +29,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, fields, replace
-from functools import cache
+from functools import cache, cached_property
 
 import numpy as np
 import pint
@@ -280,7 +280,9 @@ class RotaryModule:
         """S (in): the harmonic drive's amplitude."""
         return Q_(self.ring_stroke_si, "m").to("in")
 
-    @property
+    # The cam, the ring's module and eta_hd are built once per module (a frozen dataclass: with_ makes a new one),
+    # not on every call of the torque and the block gains.
+    @cached_property
     def cam(self) -> CamLaw:
         """The harmonic drive the ring runs in: the law, the ring stroke, the cam radius, n harmonics."""
         return cam(self.law, self.ring_stroke, self.cam_radius, self.harmonics)
@@ -289,7 +291,7 @@ class RotaryModule:
     def max_pressure_angle(self):
         return self.cam.max_pressure_angle
 
-    @property
+    @cached_property
     def ring_module(self) -> AxialModule:
         """The harmonic drive loaded by the ring: an axial module of land area F_A / dp, the ring's mass and
         the harmonic drive's friction (its angle-resolved torque is eqs. 11-15)."""
@@ -347,6 +349,10 @@ class RotaryModule:
 
     def harmonic_drive_efficiency(self) -> float:
         """eta_hd: the mean rotor torque over the frictionless one for the ring's force (no inertia)."""
+        return self._hd_efficiency
+
+    @cached_property
+    def _hd_efficiency(self) -> float:
         return self.ring_module.mechanical_efficiency(Q_(1.0, "psi"))
 
     def mechanical_efficiency(self, differential_pressure=None, rotary_speed=AT_REST) -> float:
