@@ -5,7 +5,7 @@ PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
-.PHONY: book test lint unit outputs clean
+.PHONY: book test lint unit lab outputs clean
 
 $(STAMP): requirements.txt pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -13,6 +13,12 @@ $(STAMP): requirements.txt pyproject.toml
 	$(PY) -m pip install --quiet -r requirements.txt
 	$(PY) -m pip install --quiet --no-deps --no-build-isolation -e .
 	touch $@
+
+# JupyterLab's settings for the report: no news or update checks (nothing fetched from the internet).
+LAB_SETTINGS := $(VENV)/share/jupyter/lab/settings/overrides.json
+$(LAB_SETTINGS): tools/jupyterlab_overrides.json $(STAMP)
+	mkdir -p $(dir $@)
+	cp $< $@
 
 _vendor/mathjax/tex-chtml.js: $(STAMP)
 	$(PY) tools/vendor_mathjax.py _vendor/mathjax
@@ -24,8 +30,12 @@ book: $(STAMP) _vendor/mathjax/tex-chtml.js
 lint: $(STAMP)
 	$(VENV)/bin/ruff check .
 
+## lab: set up .venv, then open the chapters in JupyterLab (the report's kernel) to move the explorers
+lab: $(STAMP) $(LAB_SETTINGS)
+	$(VENV)/bin/jupyter lab --config=tools/jupyter_lab_config.py
+
 ## unit: pytest on pmcalc (unit, property, doctests) and nbval on the chapters
-unit: $(STAMP)
+unit: $(STAMP) $(LAB_SETTINGS)
 	$(PY) -m pytest tests pmcalc chapters --doctest-modules --nbval --nbval-current-env \
 		--nbval-sanitize-with tests/nbval_sanitize.cfg --book-html _build/html
 

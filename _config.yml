@@ -18,24 +18,47 @@ bibtex_bibfiles:
 parse:
   myst_enable_extensions: [dollarmath, amsmath, colon_fence, deflist]
 
+# Where the report is published, for the launch buttons (Binder, Colab). Assumed: the project has no
+# public repository yet; set the address here when it has (Binder and Colab read the chapters from it).
+repository:
+  url: https://github.com/pmcalc/piston-motor-report
+  path_to_book: ""
+  branch: main
+
 html:
+  favicon: _static/favicon.svg
   use_repository_button: false
   use_issues_button: false
   use_edit_page_button: false
   use_multitoc_numbering: true
 
+# Launch buttons on each chapter: Binder builds requirements.txt and postBuild (installs pmcalc);
+# Colab opens the notebook alone (its first cell must then `pip install` the repository).
 launch_buttons:
-  notebook_interface: classic
-  binderhub_url: ""
+  notebook_interface: jupyterlab
+  binderhub_url: https://mybinder.org
+  colab_url: https://colab.research.google.com
   thebe: false
 
 sphinx:
+  # Merge the theme options below into Jupyter Book's (launch buttons, repository) instead of replacing them.
+  recursive_update: true
   config:
+    # Jupyter Book's default extensions without sphinx_thebe: the report launches no live kernels
+    # in the page (thebe would load from unpkg.com), and sphinx-thebe 0.3.1 writes its inline
+    # config script twice, a JavaScript error in every page ("THEBE_JS_URL already declared").
+    extensions: [sphinx_togglebutton, sphinx_copybutton, myst_nb, jupyter_book, sphinx_comments,
+                 sphinx_external_toc, sphinx.ext.intersphinx, sphinx_design, sphinx_book_theme,
+                 sphinxcontrib.bibtex]
     nb_execution_raise_on_error: true
     nb_output_stderr: warn
     nb_render_markdown_format: myst
     # Widgets cannot compute without a kernel; do not load their JavaScript from a CDN.
     nb_ipywidgets_js: {}
+    # So the static page shows what an explorer offers without a kernel (its readout and a snapshot of
+    # its figure, the text/html of its output) instead of an empty widget placeholder.
+    nb_mime_priority_overrides:
+      - [html, application/vnd.jupyter.widget-view+json, null]
     # MathJax 3 from the book's own files (tools/vendor_mathjax.py copies it to _vendor/,
     # html_extra_path puts it at the site root), not from a CDN. The path is relative to _static.
     mathjax_path: ../mathjax/tex-chtml.js
@@ -44,3 +67,6 @@ sphinx:
     bibtex_default_style: plain
     html_theme_options:
       navigation_with_keys: false
+    # The theme's mode script needs a valid default ("" logs a console error on every page).
+    html_context:
+      default_mode: light

@@ -90,7 +90,8 @@ def test_no_module_reaches_into_private_names(name):
         if isinstance(node, ast.ImportFrom):
             offences += [f"line {node.lineno}: imports {a.name}" for a in node.names
                          if a.name.startswith("_") and not a.name.startswith("__")]
-        elif isinstance(node, ast.Attribute) and node.attr.startswith("_") and not node.attr.startswith("__"):
+        elif isinstance(node, ast.Attribute) and node.attr.startswith("_") and not node.attr.startswith("__") \
+                and not node.attr.endswith("_"):  # _repr_*_ / _ipython_*_: IPython's display protocol, public
             own = isinstance(node.value, ast.Name) and node.value.id in SELF_NAMES
             parent = isinstance(node.value, ast.Call) and getattr(node.value.func, "id", "") == "super"
             if not (own or parent):

@@ -12,6 +12,7 @@ CHAPTERS = {1: "chapters/01_requirements.html", 2: "chapters/02_reference_pdm.ht
             5: "chapters/05_rotary_module.html", 6: "chapters/06_conclusions.html"}
 EQUATIONS = {1: [1, 2, 3, 4], 2: [], 3: list(range(5, 16)), 4: list(range(16, 26)), 5: [], 6: []}
 FIGURES = {1: 1, 2: 3, 3: 11, 4: 4, 5: 5, 6: 0}
+EXPLORERS = {1: "RequirementsExplorer", 3: "CamExplorer", 4: "ControlVolumeExplorer", 5: "RotaryExplorer"}
 PAGES = ("intro.html", *CHAPTERS.values(), "chapters/nomenclature.html", "chapters/bibliography.html")
 
 
@@ -65,8 +66,13 @@ def test_every_figure_is_captioned_labelled_and_referenced(book_html, chapter):
         assert re.search(rf"Fig\. {chapter}\.\d+", words), name
         assert re.search(r"paper[’']s (Figure|Figures) \d+|Not a figure of the paper", words), (name, words[:80])
         assert f'href="#{name}"' in text, f"{name} is not referenced from the prose"
-    # Every plotted image of the page is one of the captioned figures.
-    assert text.count("<img") == len(figures)
+    # Every plotted image of the chapter's text is one of the captioned figures, or the snapshot of its
+    # explorer (what the static page shows of it: the readout and the figure at the default values).
+    article = text[text.index('<article class="bd-article">'):text.index("</article>")]
+    snapshots = re.findall(r"<img alt='(\w+) at its default values' style='max-width:100%' src='data:image/png;base64,",
+                           article)
+    assert snapshots == ([EXPLORERS[chapter]] if chapter in EXPLORERS else [])
+    assert article.count("<img") == len(figures) + len(snapshots)
 
 
 @pytest.mark.parametrize("name", PAGES)

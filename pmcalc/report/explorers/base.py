@@ -1,19 +1,34 @@
-"""The plumbing every explorer shares: controls, a readout, a figure shown once displayed.
+"""The plumbing every explorer shares: controls, a readout, and a figure kept up to date in place.
 
 An explorer is driven from Python as from the page: set a control's ``value`` and
 :meth:`Explorer.update` recomputes (the tests drive them that way). Building one
-prints nothing; the figure goes into the Output widget only once the explorer is
-displayed, and is re-rendered on each update after that.
+prints nothing.
+
+**Why the figure is fast.** The figure lives on its own Agg canvas, outside pyplot, and is
+shown in an ``ipywidgets.Image``. Its artists are made once; an update moves the data of the
+*animated* ones (``set_data``), restores the cached background (axes, grid, labels, the static
+curves) and draws only those artists over it (blitting), then encodes the canvas to PNG for the
+Image widget. The whole figure is redrawn only when the background changed: an axis limit
+(:func:`fit_limits` widens or narrows them only when the data leave them or shrink well inside)
+or a title. On the static page (the book) the explorer shows its readout and a snapshot of the
+figure at its default values, since the controls need a kernel.
 """
 
 from __future__ import annotations
 
+import base64
+import html
+import io
+
 import ipywidgets as w
-import matplotlib.pyplot as plt
-from IPython.display import display
+import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+from PIL import Image
 
 STYLE = {"description_width": "12em"}
 LAYOUT = w.Layout(width="30em")
+DPI = 80  # the page shows the figure at 11 in wide: 880 px, sharp enough, a third fewer pixels to encode
 
 
 def slider(value, lo, hi, step, text, integer=False):
@@ -23,8 +38,42 @@ def slider(value, lo, hi, step, text, integer=False):
                continuous_update=False)
 
 
+def nice_step(span: float) -> float:
+    """A 1-2-5 step about a tenth of ``span``."""
+    if not np.isfinite(span) or span <= 0:
+        return 1.0
+    exp = np.floor(np.log10(span / 10))
+    for m in (1, 2, 5, 10):
+        if m * 10**exp >= span / 10:
+            return m * 10**exp
+    return 10 ** (exp + 1)
+
+
+def fit_limits(ax, lo: float, hi: float, axis: str = "y", pad: float = 0.3, shrink: float = 0.4) -> bool:
+    """Keep ``ax``'s limits around the data [lo, hi] with hysteresis; True if they changed.
+
+    The limits change only when the data leave them or fill less than ``shrink`` of them, and
+    then snap to a padded range on a 1-2-5 grid: a small move of a control leaves them alone,
+    so the explorer can blit instead of redrawing the axes.
+    """
+    get, set_ = (ax.get_ylim, ax.set_ylim) if axis == "y" else (ax.get_xlim, ax.set_xlim)
+    if not (np.isfinite(lo) and np.isfinite(hi)):
+        return False
+    a, b = get()
+    span = max(hi - lo, 1e-12 * max(abs(lo), abs(hi), 1.0))
+    if lo >= a and hi <= b and span >= shrink * (b - a):
+        return False
+    step = nice_step(span * (1 + 2 * pad))
+    new = (np.floor((lo - pad * span) / step) * step, np.ceil((hi + pad * span) / step) * step)
+    if lo >= 0 and new[0] < 0 and lo - pad * span >= 0:
+        new = (0.0, new[1])
+    set_(*new)
+    return True
+
+
 class Explorer:
-    """Base of the report's explorers: subclasses fill ``controls`` and implement ``update`` and ``summary``.
+    """Base of the report's explorers: subclasses fill ``controls``, make the figure's artists
+    (marking the moving ones with :meth:`animate`) and implement ``update`` and ``summary``.
 
     ``draw=False`` skips the figure (fast tests, benchmarks of the computation alone).
     """
@@ -34,18 +83,35 @@ class Explorer:
     def __init__(self, controls: dict, draw: bool = True):
         self.controls = controls
         self.readout = w.HTML()
-        self.output = w.Output()
+        self.image = w.Image(format="png", layout=w.Layout(max_width="100%"))
         self._draw = draw
-        self._shown = False
         self.fig = None
+        self._animated: list = []
+        self._background = None
+        self._background_key = None
+        self.renders = {"full": 0, "blit": 0}
         if draw:
-            with plt.ioff():
-                self.fig = self.make_figure()
-        self.widget = w.VBox([w.HBox([w.VBox(list(controls.values())), self.readout]), self.output])
+            self.fig = Figure(figsize=self.figsize, dpi=DPI)
+            FigureCanvasAgg(self.fig)
+            self.make_figure(self.fig)
+        self.widget = w.VBox([w.HBox([w.VBox(list(controls.values())), self.readout]), self.image])
 
-    def make_figure(self):
-        """The explorer's figure (drawn once; ``update`` changes what it shows)."""
-        return plt.figure(figsize=self.figsize)
+    def make_figure(self, fig: Figure):
+        """Draw the explorer's static content on ``fig`` (made once, off pyplot, on an Agg canvas)."""
+
+    def animate(self, *artists):
+        """Mark artists as moving: drawn over the cached background on each update. Returns them."""
+        for a in artists:
+            a.set_animated(True)
+            self._animated.append(a)
+        return artists
+
+    def forget(self, *artists):
+        """Remove moving artists from the figure (before making new ones)."""
+        for a in artists:
+            if a in self._animated:
+                self._animated.remove(a)
+            a.remove()
 
     def observe(self, callback=None):
         """Call ``callback(change)`` (default: :meth:`update`) whenever a control changes."""
@@ -58,21 +124,58 @@ class Explorer:
     def summary(self) -> str:
         raise NotImplementedError
 
+    def _key(self):
+        # What the cached background shows besides the moving artists: the limits and titles of the
+        # axes, and the static artists' count (a subclass that changes a static artist calls invalidate()).
+        return tuple((ax.get_xlim(), ax.get_ylim(), ax.get_title()) for ax in self.fig.axes)
+
+    def invalidate(self):
+        """Force a full redraw at the next refresh (a static artist changed)."""
+        self._background = None
+
+    def render(self) -> bytes:
+        """The figure as PNG bytes: blitted over the cached background when it still holds."""
+        canvas = self.fig.canvas
+        key = self._key()
+        if self._background is None or key != self._background_key:
+            canvas.draw()  # the animated artists are left out of a full draw
+            self._background = canvas.copy_from_bbox(self.fig.bbox)
+            self._background_key = key
+            self.renders["full"] += 1
+        else:
+            canvas.restore_region(self._background)
+            self.renders["blit"] += 1
+        for a in self._animated:
+            if a.get_visible():
+                self.fig.draw_artist(a)
+        rgba = np.asarray(canvas.buffer_rgba())
+        out = io.BytesIO()
+        # compress_level 1: several times faster than the default for a few percent more bytes.
+        Image.fromarray(rgba[..., :3]).save(out, format="PNG", compress_level=1)
+        return out.getvalue()
+
     def refresh(self):
-        """Re-render the figure into the page if the explorer is shown."""
-        if self._draw and self._shown:
-            self._render()
-
-    def _render(self):
-        with self.output:
-            self.output.clear_output(wait=True)
-            display(self.fig)
-
-    def _ipython_display_(self):
-        self._shown = True
+        """Redraw the figure into the Image widget."""
         if self._draw:
-            self._render()
-        display(self.widget)
+            self.image.value = self.render()
+
+    def _static_html(self) -> str:
+        """The readout and a snapshot of the figure: what the static page shows."""
+        parts = [f"<div class='pmcalc-explorer'>{self.readout.value}"]
+        if self._draw:
+            png = self.image.value or self.render()
+            alt = html.escape(type(self).__name__ + " at its default values")
+            parts.append(f"<img alt='{alt}' style='max-width:100%' "
+                         f"src='data:image/png;base64,{base64.b64encode(png).decode()}'/>")
+        parts.append("</div>")
+        return "".join(parts)
+
+    def _repr_mimebundle_(self, include=None, exclude=None, **kwargs):
+        # The widget where a kernel runs it (Jupyter prefers the widget view), and for the static
+        # page (the book prefers text/html, see _config.yml) the readout and the figure as they are.
+        bundle = self.widget._repr_mimebundle_(**kwargs)
+        bundle["text/html"] = self._static_html()
+        return bundle
 
 
 def html_table(rows) -> str:

@@ -19,7 +19,7 @@ from ... import forces
 from ...axial_module import AxialModule, Motor, StartUp, TorqueStats, design
 from ...core.units import Q_, sigfig
 from ...kinematics import LAWS, cam, law_title
-from .base import LAYOUT, STYLE, Explorer, html_error, html_table, slider
+from .base import LAYOUT, STYLE, Explorer, fit_limits, html_error, html_table, slider
 
 
 @dataclass(frozen=True)
@@ -61,6 +61,8 @@ class CamExplorer(Explorer):
         self._geometry = (d["liner_bore"].value, d["rotor_diameter"].value, d["piston_mass"].value)
         super().__init__(controls, draw)
         self.axes = self.fig.subplots(2, 2).ravel() if draw else None
+        if draw:
+            self._make_lines()
         self.result: CamResult | None = None
         self.error = ""
         self.observe()
@@ -109,29 +111,26 @@ class CamExplorer(Explorer):
         ]
         return html_table(rows)
 
-    def _plot(self):
-        for ax in self.axes:
-            ax.clear()
+    def _make_lines(self):
+        """The four panels and their moving artists, made once."""
         ax_z, ax_phi, ax_t, ax_m = self.axes
-        if self.result is None:
-            ax_z.text(0.5, 0.5, "no solution: see the message", ha="center", transform=ax_z.transAxes)
-            return
-        r = self.result
-        module, dp, n = r.module, r.differential_pressure, r.rotary_speed
-        th = Q_(np.linspace(0, 360, 721), "deg")
-        ax_z.plot(th.m, module.cam.displacement(th).to("in").m)
+        self._th = np.linspace(0, 360, 721)
+        lines = {}
+        (lines["z"],) = ax_z.plot([], [])
         ax_z.set(ylabel="z [in]", title="displacement")
-        ax_phi.plot(th.m, module.cam.pressure_angle(th).to("deg").m)
-        lam = forces.friction_angle(module.friction).to("deg").m
-        ax_phi.axhspan(-lam, lam, color="crimson", alpha=0.2, label="self-locking")
+        (lines["phi"],) = ax_phi.plot([], [])
+        self._band = ax_phi.axhspan(-1, 1, color="crimson", alpha=0.2, label="self-locking")
         ax_phi.set(ylabel="phi [deg]", title="pressure angle")
         ax_phi.legend(fontsize=7, loc="upper right")
-        ax_t.plot(th.m, module.torque(th, dp, n).to("ft*lbf").m, label="with friction and inertia")
-        ax_t.plot(th.m, module.torque(th, dp, Q_(0, "rpm"), 0.0).to("ft*lbf").m, ls="--", label="ideal")
+        (lines["t"],) = ax_t.plot([], [], label="with friction and inertia")
+        (lines["t0"],) = ax_t.plot([], [], ls="--", label="ideal")
         ax_t.set(ylabel="torque [ft·lbf]", title="one module")
         ax_t.legend(fontsize=7, loc="upper right")
-        ax_m.plot(th.m, Motor(module, r.modules).torque(th, dp, n).to("ft*lbf").m)
-        ax_m.set(ylabel="torque [ft·lbf]", title=f"motor of {r.modules} module(s)")
+        (lines["m"],) = ax_m.plot([], [])
+        ax_m.set(ylabel="torque [ft·lbf]", title="the motor")
+        self._motor_label = ax_m.text(0.01, 0.97, "", transform=ax_m.transAxes, va="top", fontsize=8)
+        self._no_solution = ax_z.text(0.5, 0.5, "no solution: see the message", ha="center",
+                                      transform=ax_z.transAxes, visible=False)
         for ax in self.axes:
             ax.set_xlim(0, 360)
             ax.set_xticks(np.arange(0, 361, 90))
@@ -140,6 +139,36 @@ class CamExplorer(Explorer):
         for ax in self.axes[2:]:
             ax.set_xlabel("rotor angle [deg]")
         self.fig.tight_layout()
+        self._lines = lines
+        self.animate(*lines.values(), self._band, self._motor_label, self._no_solution)
+
+    def _plot(self):
+        """Move the lines to the current result (the axes are redrawn only if their limits change)."""
+        lines = self._lines
+        self._no_solution.set_visible(self.result is None)
+        for a in (*lines.values(), self._band, self._motor_label):
+            a.set_visible(self.result is not None)
+        if self.result is None:
+            return
+        r = self.result
+        module, dp, n = r.module, r.differential_pressure, r.rotary_speed
+        th = Q_(self._th, "deg")
+        lines["z"].set_data(self._th, module.cam.displacement(th).to("in").m)
+        lines["phi"].set_data(self._th, module.cam.pressure_angle(th).to("deg").m)
+        lam = forces.friction_angle(module.friction).to("deg").m
+        self._band.set_y(-lam)
+        self._band.set_height(2 * lam)
+        lines["t"].set_data(self._th, module.torque(th, dp, n).to("ft*lbf").m)
+        lines["t0"].set_data(self._th, module.torque(th, dp, Q_(0, "rpm"), 0.0).to("ft*lbf").m)
+        lines["m"].set_data(self._th, Motor(module, r.modules).torque(th, dp, n).to("ft*lbf").m)
+        self._motor_label.set_text(f"{r.modules} module(s)")
+        ax_z, ax_phi, ax_t, ax_m = self.axes
+        for ax, keys in ((ax_z, ("z",)), (ax_phi, ("phi",)), (ax_t, ("t", "t0")), (ax_m, ("m",))):
+            y = np.concatenate([lines[k].get_ydata() for k in keys])
+            lo, hi = float(y.min()), float(y.max())
+            if ax is ax_phi:
+                lo, hi = min(lo, -lam), max(hi, lam)
+            fit_limits(ax, min(lo, 0.0), max(hi, 0.0))
 
     def summary(self) -> str:
         """The explorer's numbers as text (3-4 significant digits)."""

@@ -10,9 +10,11 @@ from __future__ import annotations
 
 from dataclasses import replace
 
+import numpy as np
+
 from ...control_volume import MotorModel, Run, SolverError, design
 from ...core.units import Q_, sigfig
-from .base import Explorer, html_error, html_table, slider
+from .base import Explorer, fit_limits, html_error, html_table, slider
 
 
 class ControlVolumeExplorer(Explorer):
@@ -48,6 +50,8 @@ class ControlVolumeExplorer(Explorer):
             ax_p.legend(fontsize=7, loc="upper right")
             for ax in self.axes:
                 ax.grid(True, alpha=0.3)
+            self.fig.tight_layout()
+            self.animate(*self._lines.values())
         self.result: Run | None = None
         self.error = ""
         self.observe()
@@ -80,9 +84,9 @@ class ControlVolumeExplorer(Explorer):
             self._lines["P_B"].set_data(th, P[1])
             self._lines["Q"].set_data(th, r.supply_flow.to("gpm").m)
             self._lines["T"].set_data(th, r.torque.to("ft*lbf").m)
-            for ax in self.axes:
-                ax.relim()
-                ax.autoscale_view(scalex=False)
+            for ax, lines in zip(self.axes, (("P_A", "P_B"), ("Q",), ("T",)), strict=True):
+                y = np.concatenate([self._lines[k].get_ydata() for k in lines])
+                fit_limits(ax, float(y.min()), float(y.max()))
         self.refresh()
 
     def _html(self) -> str:

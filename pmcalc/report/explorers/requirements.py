@@ -56,9 +56,10 @@ class RequirementsExplorer(Explorer):
         self.result: req.Requirement | None = None
         self.update()
 
-    def make_figure(self):
-        fig, _, _ = nm.draw(self.inputs)
-        return fig
+    figsize = (11, 8.5)
+
+    def make_figure(self, fig):
+        nm.draw(self.inputs, fig=fig)
 
     def _on_change(self, change):
         if change["owner"] is self.controls["rock"]:
@@ -95,9 +96,9 @@ class RequirementsExplorer(Explorer):
             f"<tr><td>minimum torque</td><td>{r.torque.to('ft*lbf').m:,.1f} ft&middot;lbf</td></tr>"
             f"<tr><td>minimum power</td><td>{r.power.to('hp').m:,.2f} hp</td></tr></table>")
         if self._draw:
-            for artist in self._artists:
-                artist.remove()
-            self._artists = nm.mark(self.axes, r)
+            # The nomograph stays; only the marks of the point move (drawn over it, see base).
+            self.forget(*self._artists)
+            self._artists = list(self.animate(*nm.mark(self.axes, r)))
             self.refresh()
 
     def summary(self) -> str:

@@ -19,7 +19,7 @@ import numpy as np
 from ...axial_module import Motor
 from ...core.units import Q_, sigfig
 from ...rotary import MotorStats, RotaryModule, design, motor_stats
-from .base import Explorer, html_error, html_table, slider
+from .base import Explorer, fit_limits, html_error, html_table, slider
 
 
 @dataclass(frozen=True)
@@ -61,6 +61,10 @@ class RotaryExplorer(Explorer):
             self.ax.set(xlabel="rotor angle [deg]", ylabel="rotor torque [ft·lbf]")
             self.ax.grid(True, alpha=0.3)
             self.ax.legend(fontsize=8, loc="upper right")
+            self.ax.set_title("one rise-return period")
+            self._note = self.ax.text(0.01, 0.97, "", transform=self.ax.transAxes, va="top", fontsize=8)
+            self.fig.tight_layout()
+            self.animate(*self._lines.values(), self._note)
         self.result: RotaryResult | None = None
         self.error = ""
         self._holding = False
@@ -113,10 +117,11 @@ class RotaryExplorer(Explorer):
         th = Q_(np.linspace(0, 2 * beta, 241), "deg")
         for k, line in self._lines.items():
             line.set_data(th.m, Motor(m.ring_module, k).torque(th, dp).to("ft*lbf").m)
-        self.ax.set_xlim(0, 2 * beta)
-        self.ax.relim()
-        self.ax.autoscale_view(scalex=False)
-        self.ax.set_title(f"one rise-return period, {sigfig(dp.to('psi').m)} psi")
+        if self.ax.get_xlim() != (0, 2 * beta):
+            self.ax.set_xlim(0, 2 * beta)
+        y = np.concatenate([line.get_ydata() for line in self._lines.values()])
+        fit_limits(self.ax, float(y.min()), float(y.max()))
+        self._note.set_text(f"{sigfig(dp.to('psi').m)} psi")
 
     def _html(self) -> str:
         if self.result is None:

@@ -1,0 +1,146 @@
+"""Every page of the built report in a real headless Chromium, as a reader opens it: no console error,
+every figure decoded, every formula typeset by MathJax, every reference landing on its target, no cell
+error shown, a working search, and nothing requested from outside localhost. A screenshot of each page is
+saved under _build/screenshots/ (a test artefact)."""
+
+from pathlib import Path
+
+import pytest
+from browsing import chromium, guard_network, serve
+
+# Text left on the page by a formula MathJax did not typeset.
+RAW_TEX = ("$$", "\\(", "\\)", "\\[", "\\]", "\\begin{", "\\frac", "\\tag{")
+
+# Collected in the page, after MathJax has finished: what the assertions look at.
+INSPECT = """async () => {
+  if (window.MathJax && MathJax.startup) { await MathJax.startup.promise; }
+  const images = [...document.querySelectorAll('main img')].map(img => ({
+    src: img.getAttribute('src'), complete: img.complete,
+    width: img.naturalWidth, height: img.naturalHeight}));
+  const maths = [...document.querySelectorAll('main .math')];
+  const untypeset = maths.filter(m => !m.querySelector('mjx-container')).map(m => m.textContent.slice(0, 80));
+  const prose = document.querySelector('main').cloneNode(true);
+  prose.querySelectorAll('pre, code, script, style, mjx-container, .highlight').forEach(e => e.remove());
+  const links = [...document.querySelectorAll('main a.reference.internal[href]')].map(a => a.href);
+  const ids = [...document.querySelectorAll('[id]')].map(e => e.id);
+  const errors = [...document.querySelectorAll('main .output.traceback, main .output.error, main .stderr')]
+    .map(e => e.textContent.slice(0, 200));
+  return {images, maths: maths.length, untypeset, prose: prose.innerText, links, ids, errors,
+          title: document.title};
+}"""
+
+
+def pages(book_html: Path) -> list[str]:
+    skip = ("_", "mathjax/")
+    return sorted(p.relative_to(book_html).as_posix() for p in book_html.rglob("*.html")
+                  if not p.relative_to(book_html).as_posix().startswith(skip))
+
+
+@pytest.fixture(scope="module")
+def site(request):
+    """Every page opened once in Chromium: {page: what INSPECT found, its console errors and outside requests}."""
+    path = request.config.getoption("--book-html")
+    if path is None:
+        pytest.skip("no --book-html given (make test builds the book and passes it)")
+    book_html = Path(path)
+    shots = book_html.parent / "screenshots"
+    shots.mkdir(exist_ok=True)
+    found = {}
+    with serve(book_html) as base, chromium() as browser:
+        for name in pages(book_html):
+            page = browser.new_page(viewport={"width": 1280, "height": 900})
+            console, outside = [], []
+            page.on("console", lambda m, c=console: m.type == "error" and c.append(m.text))
+            page.on("pageerror", lambda e, c=console: c.append(f"uncaught: {e}"))
+            page.on("response", lambda r, c=console: r.status >= 400 and c.append(f"HTTP {r.status} {r.url}"))
+            guard_network(page, outside)
+            page.goto(base + name, wait_until="networkidle")
+            record = page.evaluate(INSPECT)
+            page.screenshot(path=str(shots / (name.replace("/", "_")[:-5] + ".png")), full_page=True)
+            record.update(console=console, outside=outside, url=base + name)
+            if name == "search.html":
+                page.goto(base + "search.html?q=harmonic", wait_until="networkidle")
+                page.wait_for_selector("#search-results ul.search li", timeout=15_000)
+                record["hits"] = page.eval_on_selector_all(
+                    "#search-results ul.search li a", "els => els.map(a => a.getAttribute('href'))")
+                page.screenshot(path=str(shots / "search_harmonic.png"), full_page=True)
+            found[name] = record
+            page.close()
+    return {"base": base, "pages": found, "shots": shots}
+
+
+def test_every_page_is_visited(site, book_html):
+    names = set(site["pages"])
+    assert {"intro.html", "search.html", "chapters/04_control_volume.html"} <= names
+    assert len(names) == len(pages(book_html)) >= 12
+
+
+def _each(site):
+    return site["pages"].items()
+
+
+def test_no_console_errors(site):
+    bad = {name: r["console"] for name, r in _each(site) if r["console"]}
+    assert not bad
+
+
+def test_nothing_requested_outside_localhost(site):
+    bad = {name: r["outside"] for name, r in _each(site) if r["outside"]}
+    assert not bad
+
+
+def test_every_figure_image_is_present_and_decoded(site):
+    total = 0
+    for name, r in _each(site):
+        for img in r["images"]:
+            assert img["complete"] and img["width"] > 0 and img["height"] > 0, (name, img)
+        total += len(r["images"])
+    # 24 captioned figures in the chapters, besides the logo-free theme.
+    chapter_images = sum(len(r["images"]) for n, r in _each(site) if n.startswith("chapters/0"))
+    assert chapter_images >= 24, chapter_images
+    assert total >= chapter_images
+
+
+def test_mathjax_typeset_every_formula(site):
+    for name, r in _each(site):
+        assert not r["untypeset"], (name, r["untypeset"][:3])
+        left = [t for t in RAW_TEX if t in r["prose"]]
+        assert not left, (name, left)
+    # The chapters with the paper's equations have formulas to typeset at all.
+    for name in ("chapters/01_requirements.html", "chapters/03_piston_motors.html",
+                 "chapters/04_control_volume.html"):
+        assert site["pages"][name]["maths"] >= 4, name
+
+
+def test_every_internal_reference_lands_on_its_target(site):
+    base = site["base"]
+    ids = {name: set(r["ids"]) for name, r in _each(site)}
+    checked = 0
+    for name, r in _each(site):
+        for href in r["links"]:
+            assert href.startswith(base), href
+            target, _, anchor = href[len(base):].partition("#")
+            target = target or name
+            assert target in ids, (name, href)
+            if anchor:
+                assert anchor in ids[target], (name, href)
+                checked += 1
+    assert checked >= 100, checked  # the equation, figure and section references
+
+
+def test_no_cell_error_or_traceback_shown(site):
+    for name, r in _each(site):
+        assert not r["errors"], (name, r["errors"])
+        assert "Traceback (most recent call last)" not in r["prose"], name
+
+
+def test_search_finds_harmonic(site):
+    hits = site["pages"]["search.html"]["hits"]
+    assert any("05_rotary_module" in h for h in hits), hits
+    assert any("03_piston_motors" in h for h in hits), hits
+
+
+def test_a_screenshot_of_every_page(site):
+    for name in site["pages"]:
+        shot = site["shots"] / (name.replace("/", "_")[:-5] + ".png")
+        assert shot.is_file() and shot.stat().st_size > 10_000, shot

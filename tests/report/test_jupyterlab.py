@@ -1,0 +1,116 @@
+"""The explorers live, where a reader moves them: JupyterLab (as `make lab` starts it) in headless Chromium
+runs a chapter notebook, a slider is moved from the keyboard, and the printed numbers and the figure change
+to what pmcalc computes for the new value."""
+
+import json
+import os
+import secrets
+import shutil
+import socket
+import subprocess
+import sys
+import time
+import urllib.request
+from pathlib import Path
+
+import pytest
+from browsing import chromium, guard_network
+
+ROOT = Path(__file__).resolve().parents[2]
+CHAPTER = "01_requirements.ipynb"
+KERNEL_IDLE = """() => { const w = window.jupyterapp && window.jupyterapp.shell.currentWidget;
+  const s = w && w.sessionContext && w.sessionContext.session;
+  return !!(s && s.kernel && s.kernel.status === 'idle'); }"""
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.fixture(scope="module")
+def lab(tmp_path_factory):
+    """A JupyterLab server on localhost, configured as `make lab` does, on a copy of a chapter."""
+    folder = tmp_path_factory.mktemp("lab")
+    shutil.copy(ROOT / "chapters" / CHAPTER, folder / CHAPTER)
+    port, token = _free_port(), secrets.token_hex(16)
+    log_path = tmp_path_factory.mktemp("lab-log") / "jupyterlab.log"
+    log = open(log_path, "w")
+    cmd = [sys.executable, "-m", "jupyter", "lab", f"--config={ROOT / 'tools' / 'jupyter_lab_config.py'}",
+           f"--port={port}", "--port_retries=0", f"--IdentityProvider.token={token}",
+           f"--ServerApp.root_dir={folder}", "--LabApp.expose_app_in_browser=True"]
+    server = subprocess.Popen(cmd, cwd=ROOT, stdout=log, stderr=subprocess.STDOUT,
+                              env={**os.environ, "PYDEVD_DISABLE_FILE_VALIDATION": "1"})
+    base = f"http://127.0.0.1:{port}"
+    try:
+        for _ in range(120):
+            if server.poll() is not None:
+                pytest.fail(f"JupyterLab exited: {log_path.read_text()[-2000:]}")
+            try:
+                with urllib.request.urlopen(f"{base}/api/status?token={token}", timeout=2) as r:
+                    json.load(r)
+                break
+            except OSError:
+                time.sleep(0.5)
+        else:
+            pytest.fail("JupyterLab did not answer on localhost within 60 s")
+        yield {"base": base, "token": token, "folder": folder}
+    finally:
+        server.terminate()
+        try:
+            server.wait(timeout=20)
+        except subprocess.TimeoutExpired:
+            server.kill()
+        log.close()
+
+
+@pytest.fixture(scope="module")
+def session(lab, request):
+    """The chapter opened in JupyterLab and run to the end, with its explorer shown."""
+    shots = ROOT / "_build" / "screenshots"
+    shots.mkdir(parents=True, exist_ok=True)
+    with chromium() as browser:
+        page = browser.new_page(viewport={"width": 1400, "height": 1000})
+        errors, outside = [], []
+        page.on("pageerror", lambda e: errors.append(str(e)))
+        guard_network(page, outside)
+        page.goto(f"{lab['base']}/lab/tree/{CHAPTER}?token={lab['token']}")
+        page.wait_for_function(KERNEL_IDLE, timeout=90_000)
+        page.evaluate("() => window.jupyterapp.commands.execute('notebook:run-all-cells')")
+        page.wait_for_selector(".jupyter-widgets.widget-image", timeout=120_000)
+        page.wait_for_function(KERNEL_IDLE, timeout=120_000)
+        yield {"page": page, "errors": errors, "outside": outside, "shots": shots}
+        page.close()
+
+
+def test_the_explorer_responds_to_its_slider(session):
+    page = session["page"]
+    readout = page.locator(".widget-html-content").first
+    figure = page.locator("img.widget-image").first
+    figure.scroll_into_view_if_needed()
+    page.screenshot(path=str(session["shots"] / "jupyterlab_before.png"))
+    before_text, before_src = readout.inner_text(), figure.get_attribute("src")
+    assert "580.2 ft·lbf" in before_text  # the worked example: 8 in bit, Sierra White granite
+    assert figure.evaluate("img => img.complete && img.naturalWidth > 0")
+
+    # Bit diameter 8 -> 9 in: eight steps of 0.125 in from the keyboard on the slider's handle.
+    handle = page.locator(".widget-slider .noUi-handle").first
+    handle.focus()
+    for _ in range(8):
+        page.keyboard.press("ArrowRight")
+    page.wait_for_function("(b) => document.querySelector('.widget-html-content').innerText !== b",
+                           arg=before_text, timeout=30_000)
+    page.wait_for_function(KERNEL_IDLE, timeout=30_000)
+    page.wait_for_function("(s) => document.querySelector('img.widget-image').getAttribute('src') !== s",
+                           arg=before_src, timeout=30_000)
+    page.screenshot(path=str(session["shots"] / "jupyterlab_after.png"))
+    assert page.locator(".widget-slider .widget-readout").first.inner_text().strip() == "9.00"
+    # Torque scales with d_b^2 at a fixed depth of cut (eq. 2): 580.16 (9/8)^2 = 734.27 ft·lbf.
+    assert "734.3 ft·lbf" in readout.inner_text()
+    assert figure.evaluate("img => img.complete && img.naturalWidth > 0")
+
+
+def test_no_page_errors_and_nothing_from_outside(session):
+    assert not session["errors"]
+    assert not session["outside"]
