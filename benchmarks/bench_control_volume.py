@@ -1,14 +1,17 @@
 """Benchmark of the control-volume solver against a plain scipy baseline in the same process.
 
-    .venv/bin/python benchmarks/bench_control_volume.py [--map]
+    .venv/bin/python benchmarks/bench_control_volume.py [--map] [--no-baseline]
 
 The periodic steady state of the three-module motor at 200 rpm and 600 psi: pmcalc's solve
 (one module, Radau with the exact sympy Jacobian and scalar right-hand sides, rtol 1e-6, the
 modules phase-shifted copies) against the baseline: the same equations for all six chambers
 integrated by ``scipy.integrate.solve_ivp`` with its default settings (RK45, rtol 1e-3) and
 no Jacobian, over as many periods, its mean torque by the same quadrature. Prints both times,
-their ratio and both mean torques; also the explorer's re-solve and redraw; with ``--map`` a
-20 x 20 operating map on a 2-process pool.
+their ratio and both mean torques (``--no-baseline`` skips it: it takes several minutes). Also
+pmcalc's integrator (:class:`pmcalc.control_volume.SmallRadau`) against scipy's ``Radau`` on the
+same solve, and the explorer's re-solve (``benchmarks/bench_explorers.py`` has its redraw). With
+``--map``: a 20 x 20 operating map (100-400 rpm, 200-900 psi) on a new 2-process pool at the map's
+default tolerance, timed, and its means against the same map at rtol 1e-7.
 """
 
 from __future__ import annotations
@@ -24,7 +27,7 @@ matplotlib.use("Agg")
 sys.path.insert(0, str(Path(__file__).parent))
 
 import numpy as np  # noqa: E402
-from scipy.integrate import solve_ivp  # noqa: E402
+from scipy.integrate import Radau, solve_ivp  # noqa: E402
 from timing import median_time  # noqa: E402
 
 from pmcalc import Q_  # noqa: E402
@@ -60,38 +63,52 @@ def baseline(model: cvm.MotorModel, periods: int):
     return total, sol.nfev
 
 
-def main(run_map: bool = False):
+def main(run_map: bool = False, run_baseline: bool = True):
     model = cvm.MotorModel.from_data()
-    t0 = time.perf_counter()
     run = model.simulate(N, PS, PE, rtol=1e-6)
-    t_ours = time.perf_counter() - t0
-    t_ours = min(t_ours, median_time(lambda: model.simulate(N, PS, PE, rtol=1e-6), repeat=3, number=1))
-    t0 = time.perf_counter()
-    base_torque, nfev = baseline(model, periods=2)  # the first period settles the start-up transient
-    t_base = time.perf_counter() - t0
+    t_ours = median_time(lambda: model.simulate(N, PS, PE, rtol=1e-6), repeat=5, number=1)
     ours = run.mean_torque.to("N*m").m
     print(f"periodic steady state, 3 modules, 200 rpm, 600 psi (pmcalc: {run.periods} period verified)")
     print(f"  pmcalc (Radau, exact Jacobian, rtol 1e-6): {t_ours:.3f} s, mean torque "
           f"{Q_(ours, 'N*m').to('ft*lbf').m:.3f} ft*lbf")
-    print(f"  baseline (solve_ivp defaults, 6 chambers, no Jacobian, {nfev} evaluations): {t_base:.3f} s, mean "
-          f"torque {Q_(base_torque, 'N*m').to('ft*lbf').m:.3f} ft*lbf")
-    print(f"  ratio baseline / pmcalc: {t_base / t_ours:.1f}; mean torques differ by "
-          f"{100 * abs(base_torque - ours) / ours:.3f} %")
+    if run_baseline:
+        t0 = time.perf_counter()
+        base_torque, nfev = baseline(model, periods=2)  # the first period settles the start-up transient
+        t_base = time.perf_counter() - t0
+        print(f"  baseline (solve_ivp defaults, 6 chambers, no Jacobian, {nfev} evaluations): {t_base:.3f} s, mean "
+              f"torque {Q_(base_torque, 'N*m').to('ft*lbf').m:.3f} ft*lbf")
+        print(f"  ratio baseline / pmcalc: {t_base / t_ours:.1f}; mean torques differ by "
+              f"{100 * abs(base_torque - ours) / ours:.3f} %")
+
+    # The same solve with scipy's Radau: what the 2 x 2 linear algebra of SmallRadau saves.
+    cvm.INTEGRATOR = Radau
+    try:
+        t_scipy = median_time(lambda: model.simulate(N, PS, PE, rtol=1e-6), repeat=5, number=1)
+        other = model.simulate(N, PS, PE, rtol=1e-6).mean_torque.to("N*m").m
+    finally:
+        cvm.INTEGRATOR = cvm.SmallRadau
+    print(f"  the same solve with scipy's Radau: {t_scipy:.3f} s; ratio {t_scipy / t_ours:.2f}; mean torques "
+          f"differ by {abs(other - ours) / ours:.1e}")
 
     from pmcalc.report.explorers.control_volume import ControlVolumeExplorer
 
     ex = ControlVolumeExplorer(model)
-    values = iter(np.tile([300.0, 200.0], 100))
-    t_update = median_time(lambda: setattr(ex.controls["rotary_speed"], "value", next(values)), repeat=7, number=1)
-    t_draw = median_time(lambda: ex.fig.canvas.draw(), repeat=5, number=1)
-    print(f"explorer: re-solve and update {t_update * 1e3:.0f} ms, figure redraw {t_draw * 1e3:.0f} ms")
+    values = iter(np.tile([210.0, 200.0], 100))
+    t_update = median_time(lambda: setattr(ex.controls["rotary_speed"], "value", next(values)), repeat=9, number=1)
+    print(f"explorer: re-solve, readout and figure update {t_update * 1e3:.0f} ms (median)")
     if run_map:
         speeds, pressures = np.linspace(100, 400, 20), Q_(np.linspace(2200, 2900, 20), "psi")
         t0 = time.perf_counter()
         with ProcessPoolExecutor(max_workers=2) as pool:
-            cvm.operating_map(model, speeds, pressures, PE, executor=pool)
-        print(f"20 x 20 operating map on 2 processes: {time.perf_counter() - t0:.1f} s")
+            grid = cvm.operating_map(model, speeds, pressures, PE, executor=pool)
+        t_map = time.perf_counter() - t0
+        print(f"20 x 20 operating map on 2 new processes (rtol 1e-5, the default): {t_map:.1f} s")
+        with ProcessPoolExecutor(max_workers=2) as pool:
+            fine = cvm.operating_map(model, speeds, pressures, PE, executor=pool, rtol=1e-7)
+        for key in ("mean_torque", "mean_supply_flow", "efficiency"):
+            a, b = np.asarray(getattr(grid[key], "m", grid[key])), np.asarray(getattr(fine[key], "m", fine[key]))
+            print(f"  {key}: largest relative difference from rtol 1e-7: {np.max(np.abs(a / b - 1)):.1e}")
 
 
 if __name__ == "__main__":
-    main("--map" in sys.argv)
+    main("--map" in sys.argv, "--no-baseline" not in sys.argv)

@@ -39,7 +39,9 @@ from functools import cache
 import numpy as np
 import pint
 import sympy as sp
-from scipy.integrate import solve_ivp
+from scipy.integrate import Radau, solve_ivp
+from scipy.linalg import lu_factor, lu_solve
+from scipy.sparse import issparse
 
 from . import forces
 from .axial_module import AxialModule
@@ -53,8 +55,8 @@ from .equations import get
 from .fluid import water_si
 from .kinematics import cam
 
-__all__ = ["MotorModel", "Run", "SolverError", "StudyRow", "convergence", "design", "instantaneous_si", "operating_map",
-           "recommended_valves", "valve_study"]
+__all__ = ["INTEGRATOR", "MotorModel", "Run", "SmallRadau", "SolverError", "StudyRow", "convergence", "design",
+           "instantaneous_si", "operating_map", "recommended_valves", "valve_study"]
 
 GAUSS = np.polynomial.legendre.leggauss(8)
 _MATH: dict = {}  # the right-hand side and Jacobian lambdified with the math module (one angle per call)
@@ -128,13 +130,49 @@ def _smoothstep(x: float) -> float:
 
 
 def _window_scalar(phi: float, start: float, end: float, ramp: float, period: float) -> float:
-    """:func:`_window` for one angle, in plain Python (the solver's right-hand side calls it per step)."""
+    """:func:`_window` for one angle, in plain Python (the solver's right-hand side calls it per step).
+    A shifted angle outside (start, end) adds exactly nothing, so only those inside are evaluated."""
     ramp = min(ramp, 0.5 * (end - start))
     total = 0.0
-    for k in (-1.0, 0.0, 1.0):
-        p = phi + k * period
-        total += min(_smoothstep((p - start) / ramp), _smoothstep((end - p) / ramp))
+    for p in (phi - period, phi, phi + period):
+        if start < p < end:
+            total += min(_smoothstep((p - start) / ramp), _smoothstep((end - p) / ramp))
     return min(total, 1.0)
+
+
+class SmallRadau(Radau):
+    """scipy's Radau IIA (order 5, error-controlled, dense output) for a system of two states, its linear
+    algebra done on the explicit 2 x 2 inverse instead of scipy.linalg's LU.
+
+    The integration is scipy's, step for step; only how the two 2 x 2 Newton systems of each step are
+    solved changes. For a system this small the LU helpers' per-call checks cost more than the algebra:
+    about a quarter of the solve. A singular (or non-finite) iteration matrix falls back to the LU.
+    ``benchmarks/bench_control_volume.py`` compares it with plain ``method="Radau"``.
+    """
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        if self.n != 2 or issparse(self.J):
+            return
+
+        def lu(A):
+            self.nlu += 1
+            a, b, c, d = A[0, 0], A[0, 1], A[1, 0], A[1, 1]
+            det = a * d - b * c
+            if det == 0 or not np.isfinite(det):
+                return None, lu_factor(A)
+            return np.array([[d, -b], [-c, a]]) / det, None
+
+        def solve_lu(LU, rhs):
+            inverse, factors = LU
+            return inverse.dot(rhs) if factors is None else lu_solve(factors, rhs)
+
+        self.lu, self.solve_lu = lu, solve_lu
+
+
+#: The integrator of the periodic solve (an ``OdeSolver`` class for ``solve_ivp``). scipy's ``Radau`` takes
+#: the same steps, slower; the benchmark swaps it in to measure that.
+INTEGRATOR = SmallRadau
 
 
 # --- the model ----------------------------------------------------------------------------------------------
@@ -162,9 +200,16 @@ class MotorModel:
     discharge_coefficient: float
     orifice_transition: pint.Quantity
     temperature: pint.Quantity
+    #: The bulk modulus of eq. (19): "isentropic" (rho w^2, the design: a chamber is compressed in
+    #: milliseconds, too fast for heat to leave it) or "isothermal" (1/kappa_T, a slow compression), to
+    #: measure what the choice changes.
+    compression: str = "isentropic"
 
     def __post_init__(self):
         set_ = object.__setattr__
+        if self.compression not in ("isentropic", "isothermal"):
+            raise ValueError(f"compression = {self.compression!r} is not one of 'isentropic' (the design) "
+                             "and 'isothermal'")
         set_(self, "modules", count(self.modules, "modules"))
         bore = float(arg(self.liner_bore, "liner_bore", "d_l"))
         area_bore = math.pi / 4 * bore**2
@@ -224,7 +269,8 @@ class MotorModel:
                    port_area=c["port_area"], port_ramp=c["port_ramp"], valve_advance=c["valve_advance"],
                    valve_overlap=c["valve_overlap"],
                    discharge_coefficient=float(number(c["discharge_coefficient"], "discharge_coefficient", "C_d")),
-                   orifice_transition=c["orifice_transition"], temperature=c["temperature"])
+                   orifice_transition=c["orifice_transition"], temperature=c["temperature"],
+                   compression=c.get("compression", "isentropic"))
 
     def with_(self, **changes) -> MotorModel:
         """A copy with some fields changed."""
@@ -288,7 +334,8 @@ class MotorModel:
         # Laminar annular leakage: pi d c^3 / (12 mu L) per unit pressure difference.
         G_ab = math.pi * (si["d_l"] + si["d_r"]) * c**3 / (12 * mu * si["L_p"])
         G_g = math.pi * si["d_r"] * c**3 / (12 * mu * si["L_g"])
-        return dict(P_s=P_s, P_e=P_e, omega=omega, beta=w.bulk_modulus, rho=w.density, C_d=si["C_d"],
+        beta = w.bulk_modulus if self.compression == "isentropic" else w.isothermal_bulk_modulus
+        return dict(P_s=P_s, P_e=P_e, omega=omega, beta=beta, rho=w.density, C_d=si["C_d"],
                     p_cr=si["p_cr"], G_ab=G_ab, G_g=G_g, vapour_pressure=w.vapour_pressure)
 
     def system_si(self, op: dict):
@@ -304,18 +351,25 @@ class MotorModel:
         beta = period / 2
         rest = _op_args(op)
 
+        # The two windows' edges, bound once (the right-hand side is called some 3000 times a solve).
+        rise_edges = (-adv - lap, beta - adv + lap, min(ramp, 0.5 * (beta + 2 * lap)), period)
+        ret_edges = (beta - adv - lap, period - adv + lap, min(ramp, 0.5 * (beta + 2 * lap)), period)
+
         def inputs(th):
             z, v = kin(th)
             phi = th % period
-            rise = amax * _window_scalar(phi, -adv - lap, beta - adv + lap, ramp, period)
-            ret = amax * _window_scalar(phi, beta - adv - lap, period - adv + lap, ramp, period)
-            return V0 + A * z, V0 + A * (S - z), A * v, -A * v, rise, ret, ret, rise
+            rise = amax * _window_scalar(phi, *rise_edges)
+            ret = amax * _window_scalar(phi, *ret_edges)
+            Av = A * v
+            return V0 + A * z, V0 + A * (S - z), Av, -Av, rise, ret, ret, rise
 
         def rhs(th, P):
-            return f(P[0], P[1], *inputs(th), *rest)
+            P_A, P_B = P
+            return f(P_A, P_B, *inputs(th), *rest)
 
         def jac(th, P):
-            return j(P[0], P[1], *inputs(th), *rest)
+            P_A, P_B = P
+            return j(P_A, P_B, *inputs(th), *rest)
 
         return rhs, jac
 
@@ -380,7 +434,7 @@ class MotorModel:
         change = math.inf
         rhs, jac = self.system_si(op)
         for k in range(1, 2 * max_periods + 1):
-            sol = solve_ivp(rhs, (0.0, beta), y, method="Radau", jac=jac, rtol=rtol, atol=atol, dense_output=True)
+            sol = solve_ivp(rhs, (0.0, beta), y, method=INTEGRATOR, jac=jac, rtol=rtol, atol=atol, dense_output=True)
             if not sol.success:
                 raise SolverError(f"the chamber pressures could not be integrated ({sol.message}); check "
                                   "port_area, dead_volume and the pressures")
@@ -583,7 +637,9 @@ def operating_map(model: MotorModel, rotary_speeds, supply_pressures, exhaust_pr
     overall, volumetric and mechanical efficiencies, the least chamber pressure (psi); and the grid.
     ``progress`` shows a text progress line: by default when the output is a terminal (an interactive sweep),
     never in the book build or a test; ``progress=True`` asks for it in a notebook. The solver
-    tolerance is ``rtol`` (1e-5: the chapter's convergence table shows the means unchanged to 5 digits).
+    tolerance is ``rtol`` (periodicity to ``10 rtol``). The default 1e-5 keeps the means within 2e-5 of
+    single solves at 1e-7 for the design and for the chapter's large-port valves (a test checks both); 1e-4 is
+    about a third faster but lets the mean flow of the large-port valves drift by 0.2 %.
     """
     given = rotary_speeds if isinstance(rotary_speeds, pint.Quantity) else Q_(np.asarray(rotary_speeds, float), "rpm")
     speeds = np.atleast_1d(np.asarray(speed(given)) * 60 / (2 * math.pi))  # rpm

@@ -165,3 +165,72 @@ def test_operating_map_on_a_local_dask_cluster(model):
         result = operating_map(model, [200.0], Q_([2600], "psi"), PE, executor=client.get_executor())
     serial = operating_map(model, [200.0], Q_([2600], "psi"), PE)
     assert result["mean_torque"].m == pytest.approx(serial["mean_torque"].m, rel=1e-6)
+
+
+def test_small_radau_solves_a_stiff_linear_system_exactly():
+    # y' = A y with eigenvalues -1 and -1e4 (stiff): the exact solution is expm(A t) y0.
+    from scipy.linalg import expm
+
+    from pmcalc.control_volume import SmallRadau
+
+    A = np.array([[-1.0, 1.0], [0.0, -1e4]])
+    y0 = np.array([1.0, 1.0])
+    sol = solve_ivp(lambda t, y: A @ y, (0.0, 2.0), y0, method=SmallRadau, jac=lambda t, y: A,
+                    rtol=1e-10, atol=1e-12)
+    assert sol.success
+    assert sol.y[:, -1] == pytest.approx(expm(2.0 * A) @ y0, rel=1e-8, abs=1e-14)
+    # A singular iteration matrix falls back to scipy's LU, which warns as it does inside scipy's Radau.
+    from scipy.linalg import LinAlgWarning
+
+    solver = SmallRadau(lambda t, y: A @ y, 0.0, y0, 1.0, jac=lambda t, y: A)
+    with pytest.warns(LinAlgWarning, match="Singular"):
+        lu = solver.lu(np.array([[1.0, 2.0], [2.0, 4.0]]))
+    assert lu[0] is None and lu[1] is not None
+
+
+def test_small_radau_takes_scipys_steps(model, monkeypatch):
+    # Only the 2 x 2 linear algebra differs from scipy's Radau: the same periodic state, its rounding
+    # differences inside the tolerances rtol = periodic_tol = 1e-6 (here 5e-9 in torque, 4e-7 in flow).
+    from scipy.integrate import Radau
+
+    import pmcalc.control_volume as cvm
+
+    ours = model.simulate(N, PS, PE, rtol=1e-6)
+    monkeypatch.setattr(cvm, "INTEGRATOR", Radau)
+    scipys = model.simulate(N, PS, PE, rtol=1e-6)
+    assert ours.mean_torque.m == pytest.approx(scipys.mean_torque.m, rel=1e-7)
+    assert ours.mean_supply_flow.m == pytest.approx(scipys.mean_supply_flow.m, rel=1e-6)
+    assert ours.periods == scipys.periods
+
+
+@pytest.mark.parametrize("port_area", [None, Q_(1.0, "in**2")])
+def test_operating_map_default_tolerance_is_accurate(model, port_area):
+    # The map's default rtol (1e-5) against single solves at rtol 1e-7, for the design's ports and for the
+    # chapter's recommended large ports (their sharper transients are where a looser rtol drifts: 0.2 % at 1e-4).
+    m = model if port_area is None else model.with_(port_area=port_area, valve_advance=Q_(0, "deg"),
+                                                    valve_overlap=Q_(0, "deg"))
+    speeds, pressures = [100.0, 200.0], Q_([2300, 2600], "psi")
+    grid = operating_map(m, speeds, pressures, PE)
+    for i, n in enumerate(speeds):
+        for j, ps in enumerate(pressures):
+            exact = m.simulate(Q_(n, "rpm"), ps, PE, rtol=1e-7)
+            assert grid["mean_torque"][i, j].m == pytest.approx(exact.mean_torque.to("ft*lbf").m, rel=5e-5)
+            assert grid["mean_supply_flow"][i, j].m == pytest.approx(exact.mean_supply_flow.to("gpm").m, rel=5e-5)
+
+
+def test_isothermal_compression_scales_the_compressed_water_by_ks_over_kt(model):
+    # eq. (20): the water taken up by compression goes as 1/beta, so swapping K_T for K_s scales it by K_s/K_T
+    # (1.8 at 300 C); the rest of the cycle hardly moves (the design point: 0.01 % in torque).
+    from pmcalc.fluid import water_si
+
+    hot = model.with_(temperature=Q_(300, "degC"))
+    s = hot.simulate(N, PS, PE)
+    i = hot.with_(compression="isothermal").simulate(N, PS, PE)
+    w = water_si(573.15, 0.5 * (PS + PE).to("Pa").m)
+    ratio = i.mean_compressibility_flow.m / s.mean_compressibility_flow.m
+    assert w.bulk_modulus / w.isothermal_bulk_modulus == pytest.approx(1.8, abs=0.05)
+    assert ratio == pytest.approx(w.bulk_modulus / w.isothermal_bulk_modulus, rel=0.02)
+    assert i.mean_torque.m == pytest.approx(s.mean_torque.m, rel=1e-3)
+    assert abs(i.energy_balance) < 1e-3
+    with pytest.raises(ValueError, match="compression = 'adiabatic' is not one of"):
+        model.with_(compression="adiabatic")
