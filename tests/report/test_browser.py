@@ -115,7 +115,7 @@ def test_mathjax_typeset_every_formula(site):
 def test_every_internal_reference_lands_on_its_target(site):
     base = site["base"]
     ids = {name: set(r["ids"]) for name, r in _each(site)}
-    checked = 0
+    checked, targets = 0, set()
     for name, r in _each(site):
         for href in r["links"]:
             assert href.startswith(base), href
@@ -125,7 +125,11 @@ def test_every_internal_reference_lands_on_its_target(site):
             if anchor:
                 assert anchor in ids[target], (name, href)
                 checked += 1
+                targets.add(anchor)
     assert checked >= 100, checked  # the equation, figure and section references
+    # Among them: every captioned figure (24) and the paper's equations the prose cites (18 of 25).
+    assert len({t for t in targets if t.startswith("fig-")}) >= 24
+    assert len({t for t in targets if t.startswith("eq-")}) >= 18
 
 
 def test_no_cell_error_or_traceback_shown(site):

@@ -18,6 +18,12 @@ from browsing import chromium, guard_network
 
 ROOT = Path(__file__).resolve().parents[2]
 CHAPTER = "01_requirements.ipynb"
+# A checksum of the pixels the page shows for an image (a new blob URL alone would not prove a new figure).
+PIXELS = """img => { const c = document.createElement('canvas');
+  c.width = img.naturalWidth; c.height = img.naturalHeight;
+  const g = c.getContext('2d'); g.drawImage(img, 0, 0);
+  const d = g.getImageData(0, 0, c.width, c.height).data;
+  let s = 0; for (let i = 0; i < d.length; i += 3) { s = (s * 31 + d[i]) % 1000000007; } return s; }"""
 KERNEL_IDLE = """() => { const w = window.jupyterapp && window.jupyterapp.shell.currentWidget;
   const s = w && w.sessionContext && w.sessionContext.session;
   return !!(s && s.kernel && s.kernel.status === 'idle'); }"""
@@ -90,7 +96,7 @@ def test_the_explorer_responds_to_its_slider(session):
     figure = page.locator("img.widget-image").first
     figure.scroll_into_view_if_needed()
     page.screenshot(path=str(session["shots"] / "jupyterlab_before.png"))
-    before_text, before_src = readout.inner_text(), figure.get_attribute("src")
+    before_text, before_pixels = readout.inner_text(), figure.evaluate(PIXELS)
     assert "580.2 ft·lbf" in before_text  # the worked example: 8 in bit, Sierra White granite
     assert figure.evaluate("img => img.complete && img.naturalWidth > 0")
 
@@ -99,15 +105,16 @@ def test_the_explorer_responds_to_its_slider(session):
     handle.focus()
     for _ in range(8):
         page.keyboard.press("ArrowRight")
-    page.wait_for_function("(b) => document.querySelector('.widget-html-content').innerText !== b",
-                           arg=before_text, timeout=30_000)
+    # Each key press is an update of its own: wait for the last one's numbers, then for the kernel to finish.
+    # Torque scales with d_b^2 at a fixed depth of cut (eq. 2): 580.16 (9/8)^2 = 734.27 ft·lbf.
+    page.wait_for_function("() => document.querySelector('.widget-html-content').innerText.includes('734.3 ft')",
+                           timeout=60_000)
     page.wait_for_function(KERNEL_IDLE, timeout=30_000)
-    page.wait_for_function("(s) => document.querySelector('img.widget-image').getAttribute('src') !== s",
-                           arg=before_src, timeout=30_000)
     page.screenshot(path=str(session["shots"] / "jupyterlab_after.png"))
     assert page.locator(".widget-slider .widget-readout").first.inner_text().strip() == "9.00"
-    # Torque scales with d_b^2 at a fixed depth of cut (eq. 2): 580.16 (9/8)^2 = 734.27 ft·lbf.
-    assert "734.3 ft·lbf" in readout.inner_text()
+    assert "20.97 hp" in readout.inner_text()  # P_m = T N: 734.27 ft·lbf at 150 rpm
+    page.wait_for_function(f"() => ({PIXELS})(document.querySelector('img.widget-image')) !== {before_pixels}",
+                           timeout=30_000)  # the figure's marks moved: new pixels
     assert figure.evaluate("img => img.complete && img.naturalWidth > 0")
 
 
