@@ -32,7 +32,7 @@ lint: $(STAMP)
 
 ## lab: set up .venv, then open the chapters in JupyterLab (the report's kernel) to move the explorers
 lab: $(STAMP) $(LAB_SETTINGS)
-	$(VENV)/bin/jupyter lab --config=tools/jupyter_lab_config.py
+	$(VENV)/bin/jupyter lab --config=tools/jupyter_lab_config.py $(if $(filter 0,$(shell id -u)),--allow-root)
 
 ## unit: pytest on pmcalc (unit, property, doctests) and nbval on the chapters
 unit: $(STAMP) $(LAB_SETTINGS)

@@ -75,7 +75,7 @@ def main():
         renders = dict(ex.renders)
         # The baseline draws animated artists too: make them ordinary for it.
         plain = cls()
-        for a in plain._animated:
+        for a in plain.moving():
             a.set_animated(False)
         plain._draw = False
         baseline = _median_ms(plain, key, values, after=_full_redraw)

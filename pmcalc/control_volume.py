@@ -144,9 +144,11 @@ class SmallRadau(Radau):
     """scipy's Radau IIA (order 5, error-controlled, dense output) for a system of two states, its linear
     algebra done on the explicit 2 x 2 inverse instead of scipy.linalg's LU.
 
-    The integration is scipy's, step for step; only how the two 2 x 2 Newton systems of each step are
-    solved changes. For a system this small the LU helpers' per-call checks cost more than the algebra:
-    about a quarter of the solve. A singular (or non-finite) iteration matrix falls back to the LU.
+    The method, its error control and its step-size rule are scipy's; only how the real and the complex
+    2 x 2 Newton systems of each step are solved changes (the explicit inverse: the same solutions to
+    rounding, so the steps taken can differ in the last digits, a step or two in a thousand). For a system
+    this small the LU helpers' per-call checks cost more than the algebra: about a third of the solve. A
+    singular (or non-finite) iteration matrix falls back to the LU.
     ``benchmarks/bench_control_volume.py`` compares it with plain ``method="Radau"``.
     """
 
@@ -170,8 +172,8 @@ class SmallRadau(Radau):
         self.lu, self.solve_lu = lu, solve_lu
 
 
-#: The integrator of the periodic solve (an ``OdeSolver`` class for ``solve_ivp``). scipy's ``Radau`` takes
-#: the same steps, slower; the benchmark swaps it in to measure that.
+#: The integrator of the periodic solve (an ``OdeSolver`` class for ``solve_ivp``). scipy's ``Radau`` gives
+#: the same solution, slower; the benchmark swaps it in to measure that.
 INTEGRATOR = SmallRadau
 
 
@@ -637,9 +639,9 @@ def operating_map(model: MotorModel, rotary_speeds, supply_pressures, exhaust_pr
     overall, volumetric and mechanical efficiencies, the least chamber pressure (psi); and the grid.
     ``progress`` shows a text progress line: by default when the output is a terminal (an interactive sweep),
     never in the book build or a test; ``progress=True`` asks for it in a notebook. The solver
-    tolerance is ``rtol`` (periodicity to ``10 rtol``). The default 1e-5 keeps the means within 2e-5 of
-    single solves at 1e-7 for the design and for the chapter's large-port valves (a test checks both); 1e-4 is
-    about a third faster but lets the mean flow of the large-port valves drift by 0.2 %.
+    tolerance is ``rtol``, the periodicity's ``max(1e-6, 10 rtol)``. The default 1e-5 keeps the means within
+    5e-5 of single solves at rtol 1e-7 for the design and for the chapter's large-port valves (a test checks
+    both); 1e-4 is about a third faster but lets the mean flow of the large-port valves drift by 0.2 %.
     """
     given = rotary_speeds if isinstance(rotary_speeds, pint.Quantity) else Q_(np.asarray(rotary_speeds, float), "rpm")
     speeds = np.atleast_1d(np.asarray(speed(given)) * 60 / (2 * math.pi))  # rpm

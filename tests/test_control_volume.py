@@ -188,7 +188,25 @@ def test_small_radau_solves_a_stiff_linear_system_exactly():
     assert lu[0] is None and lu[1] is not None
 
 
-def test_small_radau_takes_scipys_steps(model, monkeypatch):
+@pytest.mark.parametrize("dtype", [float, complex])
+def test_small_radau_solves_its_newton_systems(dtype):
+    # Radau's iteration matrices mu/h I - J, real and complex, full (b c != 0, the determinant cancels).
+    from pmcalc.control_volume import SmallRadau
+
+    rng = np.random.default_rng(7)
+    A = np.array([[-1.0, 1.0], [0.5, -1e4]])
+    solver = SmallRadau(lambda t, y: A @ y, 0.0, np.ones(2), 1.0, jac=lambda t, y: A)
+    for _ in range(200):
+        M = rng.normal(size=(2, 2)) * 10.0 ** rng.uniform(-3, 6)
+        b = rng.normal(size=2)
+        if dtype is complex:
+            M = M + 1j * rng.normal(size=(2, 2)) * abs(M).max()
+            b = b + 1j * rng.normal(size=2)
+        x = solver.solve_lu(solver.lu(M), b)
+        assert x == pytest.approx(np.linalg.solve(M, b), rel=1e-9 * np.linalg.cond(M), abs=1e-300)
+
+
+def test_small_radau_gives_scipys_solution(model, monkeypatch):
     # Only the 2 x 2 linear algebra differs from scipy's Radau: the same periodic state, its rounding
     # differences inside the tolerances rtol = periodic_tol = 1e-6 (here 5e-9 in torque, 4e-7 in flow).
     from scipy.integrate import Radau

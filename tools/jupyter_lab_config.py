@@ -2,7 +2,6 @@
 # kernel (.venv's python3), and nothing fetched from the internet at run time.
 c = get_config()  # noqa: F821 (Jupyter's config loader defines it)
 c.ServerApp.ip = "127.0.0.1"
-c.ServerApp.allow_root = True  # CI and these machines run as root
 c.ServerApp.root_dir = "chapters"
 c.ServerApp.open_browser = False
 c.LabApp.default_url = "/lab/tree/01_requirements.ipynb"

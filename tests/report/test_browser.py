@@ -18,14 +18,17 @@ INSPECT = """async () => {
     src: img.getAttribute('src'), complete: img.complete,
     width: img.naturalWidth, height: img.naturalHeight}));
   const maths = [...document.querySelectorAll('main .math')];
-  const untypeset = maths.filter(m => !m.querySelector('mjx-container')).map(m => m.textContent.slice(0, 80));
+  // Not typeset, or typeset as an error (MathJax renders a formula it cannot parse as mjx-merror).
+  const untypeset = maths.filter(m => !m.querySelector('mjx-container') || m.querySelector('mjx-merror'))
+    .map(m => m.textContent.slice(0, 80));
+  const figures = document.querySelectorAll('main figure img').length;
   const prose = document.querySelector('main').cloneNode(true);
   prose.querySelectorAll('pre, code, script, style, mjx-container, .highlight').forEach(e => e.remove());
   const links = [...document.querySelectorAll('main a.reference.internal[href]')].map(a => a.href);
   const ids = [...document.querySelectorAll('[id]')].map(e => e.id);
   const errors = [...document.querySelectorAll('main .output.traceback, main .output.error, main .stderr')]
     .map(e => e.textContent.slice(0, 200));
-  return {images, maths: maths.length, untypeset, prose: prose.innerText, links, ids, errors,
+  return {images, figures, maths: maths.length, untypeset, prose: prose.innerText, links, ids, errors,
           title: document.title};
 }"""
 
@@ -54,13 +57,22 @@ def site(request):
             page.on("pageerror", lambda e, c=console: c.append(f"uncaught: {e}"))
             page.on("response", lambda r, c=console: r.status >= 400 and c.append(f"HTTP {r.status} {r.url}"))
             guard_network(page, outside)
+            if 'http-equiv="Refresh"' in (book_html / name).read_text(encoding="utf-8"):
+                # The site root only redirects (to the front page): check that it lands there.
+                page.goto(base + name)
+                page.wait_for_url("**/intro.html", timeout=15_000)
+                found[name] = {"redirect": page.url, "console": console, "outside": outside}
+                page.close()
+                continue
             page.goto(base + name, wait_until="networkidle")
             record = page.evaluate(INSPECT)
             page.screenshot(path=str(shots / (name.replace("/", "_")[:-5] + ".png")), full_page=True)
             record.update(console=console, outside=outside, url=base + name)
             if name == "search.html":
                 page.goto(base + "search.html?q=harmonic", wait_until="networkidle")
-                page.wait_for_selector("#search-results ul.search li", timeout=15_000)
+                # Sphinx adds the hits one by one and then writes its summary: wait for the summary.
+                page.wait_for_function("() => (document.querySelector('#search-results p.search-summary') || "
+                                       "{innerText: ''}).innerText.includes('Search finished')", timeout=30_000)
                 record["hits"] = page.eval_on_selector_all(
                     "#search-results ul.search li a", "els => els.map(a => a.getAttribute('href'))")
                 page.screenshot(path=str(shots / "search_harmonic.png"), full_page=True)
@@ -76,16 +88,21 @@ def test_every_page_is_visited(site, book_html):
 
 
 def _each(site):
-    return site["pages"].items()
+    """The pages that show content (not the redirect of the site root)."""
+    return [(name, r) for name, r in site["pages"].items() if "redirect" not in r]
+
+
+def test_the_site_root_redirects_to_the_front_page(site):
+    assert site["pages"]["index.html"]["redirect"].endswith("/intro.html")
 
 
 def test_no_console_errors(site):
-    bad = {name: r["console"] for name, r in _each(site) if r["console"]}
+    bad = {name: r["console"] for name, r in site["pages"].items() if r["console"]}
     assert not bad
 
 
 def test_nothing_requested_outside_localhost(site):
-    bad = {name: r["outside"] for name, r in _each(site) if r["outside"]}
+    bad = {name: r["outside"] for name, r in site["pages"].items() if r["outside"]}
     assert not bad
 
 
@@ -95,10 +112,9 @@ def test_every_figure_image_is_present_and_decoded(site):
         for img in r["images"]:
             assert img["complete"] and img["width"] > 0 and img["height"] > 0, (name, img)
         total += len(r["images"])
-    # 24 captioned figures in the chapters, besides the logo-free theme.
-    chapter_images = sum(len(r["images"]) for n, r in _each(site) if n.startswith("chapters/0"))
-    assert chapter_images >= 24, chapter_images
-    assert total >= chapter_images
+    # The 24 captioned figures of the chapters (1 + 3 + 11 + 4 + 5), each decoded above.
+    assert sum(r["figures"] for _, r in _each(site)) == 24
+    assert total >= 24
 
 
 def test_mathjax_typeset_every_formula(site):
@@ -145,6 +161,6 @@ def test_search_finds_harmonic(site):
 
 
 def test_a_screenshot_of_every_page(site):
-    for name in site["pages"]:
+    for name, _ in _each(site):
         shot = site["shots"] / (name.replace("/", "_")[:-5] + ".png")
         assert shot.is_file() and shot.stat().st_size > 10_000, shot

@@ -22,6 +22,15 @@ def test_nice_step(span, step):
     assert nice_step(span) == pytest.approx(step)
 
 
+def test_fit_limits_edges():
+    ax = Figure().add_subplot()
+    assert fit_limits(ax, 0.0, 10.0) and ax.get_ylim()[0] == 0.0  # data from zero: no negative axis
+    assert fit_limits(ax, 1000.0, 1000.0)  # flat data: a span of 0.1 % of the level, not of rounding noise
+    lo, hi = ax.get_ylim()
+    assert lo < 1000.0 < hi and hi - lo >= 0.5  # was 8e-13 wide
+    assert fit_limits(ax, 5.0, -5.0) and ax.get_ylim()[0] < -5.0 < 5.0 < ax.get_ylim()[1]  # order does not matter
+
+
 def test_fit_limits_hysteresis():
     ax = Figure().add_subplot()
     assert fit_limits(ax, 10.0, 20.0)
@@ -53,23 +62,26 @@ def test_small_moves_blit_and_large_ones_redraw(cam):
 
 
 def test_blitted_figure_is_the_full_redraw(cam):
+    cam.controls["friction"].value = 0.10
+    cam.renders.update(full=0, blit=0)
     cam.controls["friction"].value = 0.12  # moves every line and the self-locking band
-    assert cam.renders["blit"] > 0
+    assert cam.renders == {"full": 0, "blit": 1}  # the image compared below was blitted
     blitted = pixels(cam.image.value)
-    for a in cam._animated:
+    moving = cam.moving()
+    for a in moving:
         a.set_animated(False)
     try:
         out = io.BytesIO()
         cam.fig.savefig(out, format="png", dpi=cam.fig.dpi)
         full = pixels(out.getvalue())
     finally:
-        for a in cam._animated:
+        for a in moving:
             a.set_animated(True)
         cam.invalidate()
     assert blitted.shape == full.shape
-    # The moving artists are drawn last when blitted (over the legends): allow that, nothing more.
+    # The same pixels as a full redraw, but for antialiasing where a moving line crosses a static one.
     differ = np.any(np.abs(blitted - full) > 40, axis=-1).mean()
-    assert differ < 0.005, differ
+    assert differ < 2e-4, differ
     cam.controls["friction"].value = 0.05
 
 

@@ -46,6 +46,8 @@ def lab(tmp_path_factory):
     cmd = [sys.executable, "-m", "jupyter", "lab", f"--config={ROOT / 'tools' / 'jupyter_lab_config.py'}",
            f"--port={port}", "--port_retries=0", f"--IdentityProvider.token={token}",
            f"--ServerApp.root_dir={folder}", "--LabApp.expose_app_in_browser=True"]
+    if os.geteuid() == 0:  # CI runs as root; Jupyter refuses root unless told
+        cmd.append("--allow-root")
     server = subprocess.Popen(cmd, cwd=ROOT, stdout=log, stderr=subprocess.STDOUT,
                               env={**os.environ, "PYDEVD_DISABLE_FILE_VALIDATION": "1"})
     base = f"http://127.0.0.1:{port}"
@@ -92,29 +94,34 @@ def session(lab, request):
 
 def test_the_explorer_responds_to_its_slider(session):
     page = session["page"]
-    readout = page.locator(".widget-html-content").first
-    figure = page.locator("img.widget-image").first
+    # The explorer: the one output of the chapter holding an image widget (its figure).
+    explorer = page.locator(".jp-OutputArea-output", has=page.locator("img.widget-image"))
+    assert explorer.count() == 1
+    readout = explorer.locator(".widget-html-content")
+    figure = explorer.locator("img.widget-image")
     figure.scroll_into_view_if_needed()
+    figure.evaluate("img => img.decode()")  # decoded before its pixels are read
+    assert figure.evaluate("img => img.complete && img.naturalWidth > 0")
     page.screenshot(path=str(session["shots"] / "jupyterlab_before.png"))
     before_text, before_pixels = readout.inner_text(), figure.evaluate(PIXELS)
     assert "580.2 ft·lbf" in before_text  # the worked example: 8 in bit, Sierra White granite
-    assert figure.evaluate("img => img.complete && img.naturalWidth > 0")
 
     # Bit diameter 8 -> 9 in: eight steps of 0.125 in from the keyboard on the slider's handle.
-    handle = page.locator(".widget-slider .noUi-handle").first
+    slider = explorer.locator(".widget-slider", has_text="bit diameter")
+    handle = slider.locator(".noUi-handle")
     handle.focus()
     for _ in range(8):
         page.keyboard.press("ArrowRight")
     # Each key press is an update of its own: wait for the last one's numbers, then for the kernel to finish.
     # Torque scales with d_b^2 at a fixed depth of cut (eq. 2): 580.16 (9/8)^2 = 734.27 ft·lbf.
-    page.wait_for_function("() => document.querySelector('.widget-html-content').innerText.includes('734.3 ft')",
-                           timeout=60_000)
+    readout.filter(has_text="734.3 ft").wait_for(timeout=60_000)
     page.wait_for_function(KERNEL_IDLE, timeout=30_000)
     page.screenshot(path=str(session["shots"] / "jupyterlab_after.png"))
-    assert page.locator(".widget-slider .widget-readout").first.inner_text().strip() == "9.00"
+    assert slider.locator(".widget-readout").inner_text().strip() == "9.00"
     assert "20.97 hp" in readout.inner_text()  # P_m = T N: 734.27 ft·lbf at 150 rpm
-    page.wait_for_function(f"() => ({PIXELS})(document.querySelector('img.widget-image')) !== {before_pixels}",
-                           timeout=30_000)  # the figure's marks moved: new pixels
+    # The figure's marks moved: new pixels (the widget swaps its image in; decode it before reading it).
+    page.wait_for_function(f"async () => {{ const img = document.querySelector('img.widget-image'); await img.decode();"
+                           f" return ({PIXELS})(img) !== {before_pixels}; }}", timeout=30_000)
     assert figure.evaluate("img => img.complete && img.naturalWidth > 0")
 
 

@@ -8,7 +8,8 @@ prints nothing.
 shown in an ``ipywidgets.Image``. Its artists are made once; an update moves the data of the
 *animated* ones (``set_data``), restores the cached background (axes, grid, labels, the static
 curves) and draws only those artists over it (blitting), then encodes the canvas to PNG for the
-Image widget. The whole figure is redrawn only when the background changed: an axis limit
+Image widget; the legends' rectangles are then copied back over the lines. The whole figure is
+redrawn only when the background changed: an axis limit
 (:func:`fit_limits` widens or narrows them only when the data leave them or shrink well inside)
 or a title. On the static page (the book) the explorer shows its readout and a snapshot of the
 figure at its default values, since the controls need a kernel.
@@ -19,6 +20,7 @@ from __future__ import annotations
 import base64
 import html
 import io
+import math
 
 import ipywidgets as w
 import numpy as np
@@ -54,18 +56,21 @@ def fit_limits(ax, lo: float, hi: float, axis: str = "y", pad: float = 0.3, shri
 
     The limits change only when the data leave them or fill less than ``shrink`` of them, and
     then snap to a padded range on a 1-2-5 grid: a small move of a control leaves them alone,
-    so the explorer can blit instead of redrawing the axes.
+    so the explorer can blit instead of redrawing the axes. Data that start at or above zero
+    keep an axis that starts at or above zero; flat data get a span of 0.1 % of their level
+    (rounding noise is not blown up into a signal). Non-finite data leave the limits alone.
     """
     get, set_ = (ax.get_ylim, ax.set_ylim) if axis == "y" else (ax.get_xlim, ax.set_xlim)
     if not (np.isfinite(lo) and np.isfinite(hi)):
         return False
+    lo, hi = min(lo, hi), max(lo, hi)
     a, b = get()
-    span = max(hi - lo, 1e-12 * max(abs(lo), abs(hi), 1.0))
+    span = max(hi - lo, 1e-3 * max(abs(lo), abs(hi)), 1e-9)
     if lo >= a and hi <= b and span >= shrink * (b - a):
         return False
     step = nice_step(span * (1 + 2 * pad))
     new = (np.floor((lo - pad * span) / step) * step, np.ceil((hi + pad * span) / step) * step)
-    if lo >= 0 and new[0] < 0 and lo - pad * span >= 0:
+    if lo >= 0 and new[0] < 0:
         new = (0.0, new[1])
     set_(*new)
     return True
@@ -87,6 +92,7 @@ class Explorer:
         self._draw = draw
         self.fig = None
         self._animated: list = []
+        self._on_top: list = []
         self._background = None
         self._background_key = None
         self.renders = {"full": 0, "blit": 0}
@@ -100,11 +106,37 @@ class Explorer:
         """Draw the explorer's static content on ``fig`` (made once, off pyplot, on an Agg canvas)."""
 
     def animate(self, *artists):
-        """Mark artists as moving: drawn over the cached background on each update. Returns them."""
+        """Mark artists as moving: drawn over the cached background on each update (in z-order). Returns them."""
         for a in artists:
             a.set_animated(True)
             self._animated.append(a)
         return artists
+
+    def keep_on_top(self, *legends):
+        """Keep these legends over the moving artists, as a full draw layers them: their frames are made
+        opaque, and after each blit their rectangles are copied back from the background (a copy of a few
+        thousand pixels, instead of drawing their text again)."""
+        for legend in legends:
+            if legend is not None:
+                legend.get_frame().set_alpha(1.0)
+                self._on_top.append(legend)
+        self.invalidate()
+
+    def no_solution(self, ax, text="no solution: see the message"):
+        """A hidden, moving message at the centre of ``ax``, shown (with the lines hidden) when the
+        controls give no solution, so the figure never shows a stale answer beside an error."""
+        (note,) = self.animate(ax.text(0.5, 0.5, text, ha="center", va="center", color="crimson",
+                                       transform=ax.transAxes, visible=False))
+        return note
+
+    def show_solution(self, ok: bool, message):
+        """Show the moving artists (``ok``) or only the ``message`` artist made by :meth:`no_solution`."""
+        for a in self._animated:
+            a.set_visible(ok if a is not message else not ok)
+
+    def moving(self) -> list:
+        """The artists drawn on each update over the cached background."""
+        return list(self._animated)
 
     def forget(self, *artists):
         """Remove moving artists from the figure (before making new ones)."""
@@ -125,9 +157,10 @@ class Explorer:
         raise NotImplementedError
 
     def _key(self):
-        # What the cached background shows besides the moving artists: the limits and titles of the
-        # axes, and the static artists' count (a subclass that changes a static artist calls invalidate()).
-        return tuple((ax.get_xlim(), ax.get_ylim(), ax.get_title()) for ax in self.fig.axes)
+        # What the cached background shows besides the moving artists: the limits and titles of the axes
+        # and how many artists each holds. A subclass that changes a static artist otherwise (its data or
+        # text) calls invalidate().
+        return tuple((ax.get_xlim(), ax.get_ylim(), ax.get_title(), len(ax.get_children())) for ax in self.fig.axes)
 
     def invalidate(self):
         """Force a full redraw at the next refresh (a static artist changed)."""
@@ -145,9 +178,17 @@ class Explorer:
         else:
             canvas.restore_region(self._background)
             self.renders["blit"] += 1
-        for a in self._animated:
+        # In z-order, as a full draw orders them (a band under the lines).
+        for a in sorted(self._animated, key=lambda a: a.get_zorder()):
             if a.get_visible():
                 self.fig.draw_artist(a)
+        height = canvas.get_renderer().height
+        for legend in self._on_top:
+            # The legend's pixels from the background, over the lines. Agg's rows run from the top.
+            x0, y0, x1, y1 = legend.get_window_extent().extents
+            box = (max(math.floor(x0) - 1, 0), max(height - math.ceil(y1) - 1, 0),
+                   math.ceil(x1) + 1, height - math.floor(y0) + 1)
+            canvas.restore_region(self._background, bbox=box, xy=(0, 0))
         rgba = np.asarray(canvas.buffer_rgba())
         out = io.BytesIO()
         # compress_level 1: several times faster than the default for a few percent more bytes.

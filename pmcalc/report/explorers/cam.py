@@ -141,6 +141,7 @@ class CamExplorer(Explorer):
         self.fig.tight_layout()
         self._lines = lines
         self.animate(*lines.values(), self._band, self._motor_label, self._no_solution)
+        self.keep_on_top(ax_phi.get_legend(), ax_t.get_legend())
 
     def _plot(self):
         """Move the lines to the current result (the axes are redrawn only if their limits change)."""

@@ -52,6 +52,8 @@ class ControlVolumeExplorer(Explorer):
                 ax.grid(True, alpha=0.3)
             self.fig.tight_layout()
             self.animate(*self._lines.values())
+            self._message = self.no_solution(ax_q)
+            self.keep_on_top(ax_p.get_legend())
         self.result: Run | None = None
         self.error = ""
         self.observe()
@@ -76,6 +78,8 @@ class ControlVolumeExplorer(Explorer):
         except (ValueError, SolverError) as exc:
             self.result, self.error = None, str(exc)
         self.readout.value = self._html()
+        if self._draw:
+            self.show_solution(self.result is not None, self._message)
         if self._draw and self.result is not None:
             r = self.result
             th = r.theta.to("deg").m

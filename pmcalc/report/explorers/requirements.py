@@ -52,6 +52,8 @@ class RequirementsExplorer(Explorer):
         self._artists = []
         super().__init__(self.controls, draw)
         self.axes = self.fig.axes if draw else None
+        if draw:
+            self.keep_on_top(*(ax.get_legend() for ax in self.axes))
         self.observe(self._on_change)
         self.result: req.Requirement | None = None
         self.update()

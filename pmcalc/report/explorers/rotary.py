@@ -65,6 +65,8 @@ class RotaryExplorer(Explorer):
             self._note = self.ax.text(0.01, 0.97, "", transform=self.ax.transAxes, va="top", fontsize=8)
             self.fig.tight_layout()
             self.animate(*self._lines.values(), self._note)
+            self._message = self.no_solution(self.ax, "no configuration: see the message")
+            self.keep_on_top(self.ax.get_legend())
         self.result: RotaryResult | None = None
         self.error = ""
         self._holding = False
@@ -81,6 +83,9 @@ class RotaryExplorer(Explorer):
             except ValueError as exc:
                 self.result, self.error = None, str(exc)
                 self.readout.value = self._html()
+                if self._draw:
+                    self.show_solution(False, self._message)
+                self.refresh()
                 return
             self._holding = True
             try:
@@ -107,8 +112,10 @@ class RotaryExplorer(Explorer):
         except ValueError as exc:
             self.result, self.error = None, str(exc)
         self.readout.value = self._html()
-        if self._draw and self.result is not None:
-            self._plot()
+        if self._draw:
+            self.show_solution(self.result is not None, self._message)
+            if self.result is not None:
+                self._plot()
         self.refresh()
 
     def _plot(self):
