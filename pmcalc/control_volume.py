@@ -172,6 +172,9 @@ class SmallRadau(Radau):
         self.lu, self.solve_lu = lu, solve_lu
 
 
+#: The fraction of a half-period integrated from (P_s, P_e) to find a cold start (see MotorModel._periodic).
+COLD_START_TAIL = 0.25
+
 #: The integrator of the periodic solve (an ``OdeSolver`` class for ``solve_ivp``). scipy's ``Radau`` gives
 #: the same solution, slower; the benchmark swaps it in to measure that.
 INTEGRATOR = SmallRadau
@@ -395,7 +398,9 @@ class MotorModel:
         on it: they are quadratures). ``start`` (a previous :class:`Run` of a nearby operating point)
         warm-starts the periods from its chamber pressures at theta = 0; the periodicity is verified all
         the same (a half-period whose swapped end state equals its start to ``periodic_tol``), so a warm
-        start can finish in one half-period.
+        start can finish in one half-period. Without it, the start is found by integrating the last quarter
+        of a half-period from the quasi-steady port pressures (``COLD_START_TAIL``), which for open ports
+        lands on the periodic state to the tolerance: then one verified half-period follows.
 
         Raises SolverError when the integrator fails or the cycle-to-cycle change of the chamber
         pressures does not fall below ``periodic_tol`` of the differential pressure in ``max_periods``.
@@ -423,6 +428,20 @@ class MotorModel:
         return replace(run, periods=periods, cycle_change=change, converged=True,
                        solve_seconds=time.perf_counter() - t0, start_state_si=tuple(sol.sol(np.array([0.0]))[:, 0]))
 
+    def _quasi_steady_si(self, op, th: float) -> np.ndarray:
+        """Chamber pressures (Pa) at angle th of the rise if each chamber passed its volume rate through its open
+        port by eq. (25) alone (no compressibility, no leakage): A below the supply, B above the exhaust. A
+        start close to the cycle's own, so the integration from it has no start-up transient to resolve."""
+        _, _, dV_A, dV_B = self.volumes_si(th)
+        a_sA, _, _, a_eB = self.port_areas_si(th)
+        rho, C_d, omega = op["rho"], op["C_d"], op["omega"]
+        if a_sA <= 0 or a_eB <= 0:  # a port shut: no quasi-steady flow through it; start from the manifolds
+            return np.array([op["P_s"], op["P_e"]])
+        drop_A = 0.5 * rho * (dV_A * omega / (C_d * a_sA)) ** 2
+        drop_B = 0.5 * rho * (dV_B * omega / (C_d * a_eB)) ** 2
+        dp = op["P_s"] - op["P_e"]
+        return np.array([op["P_s"] - min(drop_A, dp), op["P_e"] + min(drop_B, dp)])
+
     def _periodic(self, op, rtol, periodic_tol, max_periods, y0=None):
         """Integrate half-periods until the state repeats. The return stroke mirrors the rise (the cam law, the
         valves, the leakage are symmetric), so chamber A on the return is chamber B on the rise: the state after
@@ -430,11 +449,22 @@ class MotorModel:
         beta = self.period_si() / 2
         dp = op["P_s"] - op["P_e"]
         atol = 1e-9 * dp
-        # Cold start: chamber A at the supply, B at the exhaust, as the valves set them at theta = 0.
         warm = y0 is not None
-        y = np.array([op["P_s"], op["P_e"]]) if not warm else np.clip(y0, 1.0, op["P_s"] + 10 * dp)
-        change = math.inf
         rhs, jac = self.system_si(op)
+        if warm:
+            y = np.clip(y0, 1.0, op["P_s"] + 10 * dp)
+        else:
+            # Cold start. Through the stroke the valves hold chamber A at the supply and B at the exhaust, and
+            # the open ports wipe out the chambers' memory within a few degrees; so only the last quarter of a
+            # half-period is integrated, from the quasi-steady pressures there, to find the state at the dwell.
+            # The loop verifies it like any start: when it is periodic to the tolerance, one half-period does
+            # instead of two. (With the ports shut late in the stroke, an underlap, it may not be, and the loop
+            # goes on as from any start.)
+            th0 = (1 - COLD_START_TAIL) * beta
+            warm_up = solve_ivp(rhs, (th0, beta), self._quasi_steady_si(op, th0),
+                                method=INTEGRATOR, jac=jac, rtol=rtol, atol=atol)
+            y = warm_up.y[::-1, -1] if warm_up.success else np.array([op["P_s"], op["P_e"]])
+        change = math.inf
         for k in range(1, 2 * max_periods + 1):
             sol = solve_ivp(rhs, (0.0, beta), y, method=INTEGRATOR, jac=jac, rtol=rtol, atol=atol, dense_output=True)
             if not sol.success:
@@ -443,7 +473,7 @@ class MotorModel:
             end = sol.y[::-1, -1]  # swapped: the start of the next half-period
             change = float(np.max(np.abs(end - y)) / dp)
             y = end
-            if change < periodic_tol and (k >= 2 or warm):
+            if change < periodic_tol:
                 return _FullPeriod(sol.sol, beta), (k + 1) // 2, change
         raise SolverError(f"no periodic steady state after {max_periods} periods: the chamber pressures still "
                           f"changed by {sigfig(change, 3)} of the differential pressure over the last half "
@@ -619,11 +649,13 @@ def instantaneous_si(model: MotorModel, op: dict, sol, th) -> dict:
 
 
 def _solve_column(args):
-    """One supply pressure at every speed, each solve warm-started from the last (a column of the map)."""
+    """One supply pressure at every speed (a column of the map)."""
     model, speeds, ps, pe, rtol = args
     out, last = [], None
     for n in speeds:
-        last = model.simulate(Q_(n, "rpm"), Q_(ps, "psi"), Q_(pe, "psi"), start=last, rtol=rtol,
+        # Each point from a cold start: its quarter-period warm-up is cheaper than a full half-period from the
+        # last point's state, and as close to the periodic state.
+        last = model.simulate(Q_(n, "rpm"), Q_(ps, "psi"), Q_(pe, "psi"), rtol=rtol,
                               periodic_tol=max(1e-6, 10 * rtol), points=61)
         out.append((last.mean_torque.to("ft*lbf").m, last.mean_supply_flow.to("gpm").m, last.efficiency,
                     last.min_pressure.to("psi").m, last.volumetric_efficiency, last.mechanical_efficiency))
@@ -640,14 +672,14 @@ def operating_map(model: MotorModel, rotary_speeds, supply_pressures, exhaust_pr
     ``progress`` shows a text progress line: by default when the output is a terminal (an interactive sweep),
     never in the book build or a test; ``progress=True`` asks for it in a notebook. The solver
     tolerance is ``rtol``, the periodicity's ``max(1e-6, 10 rtol)``. The default 1e-5 keeps the means within
-    5e-5 of single solves at rtol 1e-7 for the design and for the chapter's large-port valves (a test checks
-    both); 1e-4 is about a third faster but lets the mean flow of the large-port valves drift by 0.2 %.
+    about 1e-4 of single solves at rtol 1e-7 for the design and for the chapter's large-port valves (a test
+    checks 2e-4 for both); 1e-4 is faster but lets the mean flow of the large-port valves drift by 0.2 %.
     """
     given = rotary_speeds if isinstance(rotary_speeds, pint.Quantity) else Q_(np.asarray(rotary_speeds, float), "rpm")
     speeds = np.atleast_1d(np.asarray(speed(given)) * 60 / (2 * math.pi))  # rpm
     pe = float(Q_(arg(exhaust_pressure, "exhaust_pressure", "P_e"), "Pa").to("psi").m)
     pressures = np.atleast_1d(Q_(arg(supply_pressures, "supply_pressures", "P_s"), "Pa").to("psi").m)
-    # A job is a column (one supply pressure, every speed) so that each solve warm-starts from its neighbour.
+    # A job is a column (one supply pressure, every speed): few enough jobs that sending them costs little.
     if speeds.size == 0 or pressures.size == 0:
         raise ValueError(f"rotary_speeds ({speeds.size}) and supply_pressures ({pressures.size}) must not be empty")
     jobs = [(model, [float(n) for n in speeds], float(p), pe, rtol) for p in pressures]

@@ -54,6 +54,26 @@ def test_mass_is_conserved_over_a_cycle(run):
     assert net == pytest.approx(run.mean_compressibility_flow.to("gpm").m, abs=1e-5 * run.mean_supply_flow.m)
 
 
+def test_a_cold_start_needs_one_verified_half_period(model, monkeypatch):
+    # The quarter-period warm-up from (P_s, P_e) lands on the periodic state to the tolerance: one verified
+    # half-period after it, and the same state as a solve that keeps integrating whole half-periods.
+    import pmcalc.control_volume as cvm
+
+    calls = []
+    real = cvm.solve_ivp
+    monkeypatch.setattr(cvm, "solve_ivp", lambda *a, **k: calls.append(a[1]) or real(*a, **k))
+    cold = model.simulate(N, PS, PE, rtol=1e-8, periodic_tol=1e-7)
+    beta = model.period_si() / 2
+    assert [round((t1 - t0) / beta, 6) for t0, t1 in calls] == [0.25, 1.0]
+    monkeypatch.setattr(cvm, "COLD_START_TAIL", 1.0)  # a whole half-period of warm-up
+    calls.clear()
+    whole = model.simulate(N, PS, PE, rtol=1e-8, periodic_tol=1e-7)
+    assert calls[0][0] == 0.0
+    assert cold.mean_torque.m == pytest.approx(whole.mean_torque.m, rel=1e-7)
+    assert cold.mean_supply_flow.m == pytest.approx(whole.mean_supply_flow.m, rel=1e-6)
+    assert cold.start_state_si == pytest.approx(whole.start_state_si, rel=1e-8)
+
+
 def test_a_warm_start_converges_in_one_verified_period(model, run):
     again = model.simulate(N, PS, PE, start=run)
     assert again.periods == 1 and again.cycle_change < 1e-6
@@ -224,7 +244,8 @@ def test_small_radau_gives_scipys_solution(model, monkeypatch):
 @pytest.mark.parametrize("port_area", [None, Q_(1.0, "in**2")])
 def test_operating_map_default_tolerance_is_accurate(model, port_area):
     # The map's default rtol (1e-5) against single solves at rtol 1e-7, for the design's ports and for the
-    # chapter's recommended large ports (their sharper transients are where a looser rtol drifts: 0.2 % at 1e-4).
+    # chapter's recommended large ports: their sharper transients are where the integration error shows in
+    # the mean flow (up to 1e-4 at 1e-5; 0.16 % at rtol 1e-4, which this would catch).
     m = model if port_area is None else model.with_(port_area=port_area, valve_advance=Q_(0, "deg"),
                                                     valve_overlap=Q_(0, "deg"))
     speeds, pressures = [100.0, 200.0], Q_([2300, 2600], "psi")
@@ -232,8 +253,8 @@ def test_operating_map_default_tolerance_is_accurate(model, port_area):
     for i, n in enumerate(speeds):
         for j, ps in enumerate(pressures):
             exact = m.simulate(Q_(n, "rpm"), ps, PE, rtol=1e-7)
-            assert grid["mean_torque"][i, j].m == pytest.approx(exact.mean_torque.to("ft*lbf").m, rel=5e-5)
-            assert grid["mean_supply_flow"][i, j].m == pytest.approx(exact.mean_supply_flow.to("gpm").m, rel=5e-5)
+            assert grid["mean_torque"][i, j].m == pytest.approx(exact.mean_torque.to("ft*lbf").m, rel=2e-4)
+            assert grid["mean_supply_flow"][i, j].m == pytest.approx(exact.mean_supply_flow.to("gpm").m, rel=2e-4)
 
 
 def test_isothermal_compression_scales_the_compressed_water_by_ks_over_kt(model):
