@@ -182,12 +182,12 @@ class Explorer:
         for a in sorted(self._animated, key=lambda a: a.get_zorder()):
             if a.get_visible():
                 self.fig.draw_artist(a)
-        height = canvas.get_renderer().height
+        width, height = canvas.get_renderer().width, canvas.get_renderer().height
         for legend in self._on_top:
             # The legend's pixels from the background, over the lines. Agg's rows run from the top.
             x0, y0, x1, y1 = legend.get_window_extent().extents
             box = (max(math.floor(x0) - 1, 0), max(height - math.ceil(y1) - 1, 0),
-                   math.ceil(x1) + 1, height - math.floor(y0) + 1)
+                   min(math.ceil(x1) + 1, width), min(height - math.floor(y0) + 1, height))
             canvas.restore_region(self._background, bbox=box, xy=(0, 0))
         rgba = np.asarray(canvas.buffer_rgba())
         out = io.BytesIO()
