@@ -651,14 +651,14 @@ def instantaneous_si(model: MotorModel, op: dict, sol, th) -> dict:
 def _solve_column(args):
     """One supply pressure at every speed (a column of the map)."""
     model, speeds, ps, pe, rtol = args
-    out, last = [], None
+    out = []
     for n in speeds:
-        # Each point from a cold start: its quarter-period warm-up is cheaper than a full half-period from the
-        # last point's state, and as close to the periodic state.
-        last = model.simulate(Q_(n, "rpm"), Q_(ps, "psi"), Q_(pe, "psi"), rtol=rtol,
-                              periodic_tol=max(1e-6, 10 * rtol), points=61)
-        out.append((last.mean_torque.to("ft*lbf").m, last.mean_supply_flow.to("gpm").m, last.efficiency,
-                    last.min_pressure.to("psi").m, last.volumetric_efficiency, last.mechanical_efficiency))
+        # Each point from a cold start: its quarter-period warm-up costs less than a whole half-period from
+        # the last point's state, and lands as close to the periodic state.
+        run = model.simulate(Q_(n, "rpm"), Q_(ps, "psi"), Q_(pe, "psi"), rtol=rtol,
+                             periodic_tol=max(1e-6, 10 * rtol), points=61)
+        out.append((run.mean_torque.to("ft*lbf").m, run.mean_supply_flow.to("gpm").m, run.efficiency,
+                    run.min_pressure.to("psi").m, run.volumetric_efficiency, run.mechanical_efficiency))
     return out
 
 

@@ -70,10 +70,11 @@ class ControlVolumeExplorer(Explorer):
         c = self.controls
         pe = design()["exhaust_pressure"].value
         try:
-            # Warm-started from the last solution: a small move of a control converges in one verified period.
+            # A cold start (a quarter-period warm-up, then one verified half-period) is cheaper than a warm
+            # start from the last solution for a slider step: 51 against 62 ms for 10 rpm.
             self.result = self._model().simulate(Q_(c["rotary_speed"].value, "rpm"),
                                                  pe + Q_(c["differential_pressure"].value, "psi"), pe,
-                                                 rtol=self.rtol, periodic_tol=1e-4, start=self.result)
+                                                 rtol=self.rtol, periodic_tol=1e-4)
             self.error = ""
         except (ValueError, SolverError) as exc:
             self.result, self.error = None, str(exc)
