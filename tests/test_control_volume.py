@@ -25,8 +25,9 @@ def run(model):
     return model.simulate(N, PS, PE)
 
 
-def test_a_closed_chamber_follows_eq_19(model):
-    # Ports shut, no leakage: chamber B is compressed on the rise, P = P0 + beta ln(V0/V) for constant beta.
+def test_a_closed_chamber_conserves_its_mass(model):
+    # Ports shut, no leakage: the mass in each chamber is fixed, so int dP/beta_e = ln(V0/V) (eq. 19 integrated),
+    # with the modulus at the chamber's own pressure, the free gas and the liner.
     closed = model.with_(port_area=Q_(0, "in**2"), clearance=Q_(0, "in"))
     op = closed.operating_point_si(N.to("rad/s").m, PS.to("Pa").m, PE.to("Pa").m)
     rhs, jac = closed.system_si(op)
@@ -36,8 +37,25 @@ def test_a_closed_chamber_follows_eq_19(model):
     th = np.linspace(0.0, 0.4 * beta, 9)
     V_A, V_B, _, _ = closed.volumes_si(th)
     P = sol.sol(th)
-    assert P[1] == pytest.approx(p0[1] + op["beta"] * np.log(V_B[0] / V_B), rel=1e-7)
-    assert P[0] == pytest.approx(p0[0] + op["beta"] * np.log(V_A[0] / V_A), rel=1e-6, abs=1e-2)
+    G = [op.fluid.integrals(P[i])[0] - op.fluid.integrals(p0[i])[0] for i in (0, 1)]
+    assert G[1] == pytest.approx(np.log(V_B[0] / V_B), rel=1e-7, abs=1e-12)
+    assert G[0] == pytest.approx(np.log(V_A[0] / V_A), rel=1e-6, abs=1e-12)
+
+
+def test_a_closed_rigid_chamber_follows_murnaghan(model):
+    # No gas, a rigid liner: the linear modulus K_0 + K_1 (P - P_e) integrates to P = P_e + K_0/K_1 ((V0/V)^K_1 - 1).
+    closed = model.with_(port_area=Q_(0, "in**2"), clearance=Q_(0, "in"), free_gas=1e-12,
+                         liner_modulus=Q_(1e15, "ksi"))  # rigid
+    op = closed.operating_point_si(N.to("rad/s").m, PS.to("Pa").m, PE.to("Pa").m)
+    rhs, jac = closed.system_si(op)
+    beta = math.pi / closed.module.cam.harmonics
+    p0 = np.array([PE.to("Pa").m, PE.to("Pa").m])
+    sol = solve_ivp(rhs, (0.0, 0.3 * beta), p0, method="Radau", jac=jac, rtol=1e-11, atol=1e-3, dense_output=True)
+    th = np.linspace(0.0, 0.3 * beta, 7)
+    _, V_B, _, _ = closed.volumes_si(th)
+    K0, K1 = op.fluid.K_0, op.fluid.K_1
+    assert 5 < K1 < 8  # water's dK/dP
+    assert sol.sol(th)[1] == pytest.approx(p0[1] + K0 / K1 * ((V_B[0] / V_B) ** K1 - 1), rel=1e-7)
 
 
 def test_energy_is_conserved(run):
@@ -57,7 +75,7 @@ def test_mass_is_conserved_over_a_cycle(run):
 def test_a_cold_start_needs_one_verified_half_period(model, monkeypatch):
     # The quarter-period warm-up from (P_s, P_e) lands on the periodic state to the tolerance: one verified
     # half-period after it, and the same state as a solve that keeps integrating whole half-periods.
-    import pmcalc.control_volume as cvm
+    import pmcalc.control_volume.solver as cvm
 
     calls = []
     real = cvm.solve_ivp
@@ -231,7 +249,7 @@ def test_small_radau_gives_scipys_solution(model, monkeypatch):
     # differences inside the tolerances rtol = periodic_tol = 1e-6 (here 5e-9 in torque, 4e-7 in flow).
     from scipy.integrate import Radau
 
-    import pmcalc.control_volume as cvm
+    import pmcalc.control_volume.solver as cvm
 
     ours = model.simulate(N, PS, PE, rtol=1e-6)
     monkeypatch.setattr(cvm, "INTEGRATOR", Radau)
@@ -245,7 +263,7 @@ def test_small_radau_gives_scipys_solution(model, monkeypatch):
 def test_operating_map_default_tolerance_is_accurate(model, port_area):
     # The map's default rtol (1e-5) against single solves at rtol 1e-7, for the design's ports and for the
     # chapter's recommended large ports: their sharper transients are where the integration error shows in
-    # the mean flow (up to 1e-4 at 1e-5; 0.16 % at rtol 1e-4, which this would catch).
+    # the mean flow (up to 2.3e-4 at 1e-5; over 0.1 % at rtol 1e-4, which this would catch).
     m = model if port_area is None else model.with_(port_area=port_area, valve_advance=Q_(0, "deg"),
                                                     valve_overlap=Q_(0, "deg"))
     speeds, pressures = [100.0, 200.0], Q_([2300, 2600], "psi")
@@ -254,7 +272,7 @@ def test_operating_map_default_tolerance_is_accurate(model, port_area):
         for j, ps in enumerate(pressures):
             exact = m.simulate(Q_(n, "rpm"), ps, PE, rtol=1e-7)
             assert grid["mean_torque"][i, j].m == pytest.approx(exact.mean_torque.to("ft*lbf").m, rel=2e-4)
-            assert grid["mean_supply_flow"][i, j].m == pytest.approx(exact.mean_supply_flow.to("gpm").m, rel=2e-4)
+            assert grid["mean_supply_flow"][i, j].m == pytest.approx(exact.mean_supply_flow.to("gpm").m, rel=5e-4)
 
 
 def test_isothermal_compression_scales_the_compressed_water_by_ks_over_kt(model):

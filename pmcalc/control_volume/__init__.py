@@ -1,0 +1,28 @@
+"""The control-volume model of the axial motor (paper sec. 5, eqs. 16-25), as a package whose files show
+the physics.
+
+- :mod:`.model`: the motor (chambers and geometry from the module, one source of the bore), the
+  operating point (water from IAPWS), and the right-hand side of eq. (24) with its Jacobian;
+- :mod:`.ports`: the rotary valves' timing (one object for arrays, the solver and the quadrature);
+- :mod:`.gaps`: leakage past the piston and along the gland, laminar to turbulent, with the piston's drag;
+- :mod:`.stiffness`: the chamber's effective bulk modulus at its own pressure: liquid (Murnaghan), free gas
+  and vapour (cavitation), the liner's compliance;
+- :mod:`.solver`: the implicit integrator and the periodic steady state;
+- :mod:`.results`: a solved point (:class:`Run`): means by quadrature, arrays, regime, balances;
+- :mod:`.studies`: operating maps on any ``concurrent.futures.Executor``, convergence, valves, gaps.
+
+Identical modules on one rotor at constant speed, phased by beta / modules and fed from the same supply and
+exhaust, are phase-shifted copies of one module: the model solves one module and shifts it.
+"""
+
+from .gaps import Gap
+from .model import MotorModel, MotorSI, OperatingPoint, design
+from .ports import PortTiming
+from .results import CAVITY_FLAG, Run, evaluate, instantaneous_si
+from .solver import SmallRadau, SolverError
+from .stiffness import ChamberFluid, liner_stiffness_si
+from .studies import StudyRow, convergence, gap_study, operating_map, recommended_valves, valve_study
+
+__all__ = ["CAVITY_FLAG", "ChamberFluid", "Gap", "MotorModel", "MotorSI", "OperatingPoint", "PortTiming", "Run",
+           "SmallRadau", "SolverError", "StudyRow", "convergence", "design", "evaluate", "gap_study",
+           "instantaneous_si", "liner_stiffness_si", "operating_map", "recommended_valves", "valve_study"]

@@ -1,0 +1,160 @@
+"""Leakage through the piston's clearance and the rotor's gland, laminar to turbulent.
+
+The law is :mod:`pmcalc.equations.gap_flow`: the energy balance with entrance and exit losses and
+Churchill's friction factor at the laminar-equivalent Reynolds number, in its dimensionless form
+X_g = Re^2 (K_g + f_D L/D_h). The pressure difference fixes X_g = 2 rho D_h^2 dp / mu^2; the Reynolds
+number that satisfies it is tabulated once per gap shape (L/D_h, K_g, eccentricity; the fluid only scales
+X_g and the flow) on a uniform grid of ln X_g, with the exact slope d ln Re / d ln X_g from sympy, and read
+back by cubic Hermite interpolation (error below 1e-8 here). Below Re = 500 the friction is exactly laminar
+(Churchill's turbulent term is under 1e-10 of it), and the balance K_g Re^2 + (f_D Re)_lam (L/D_h) Re = X_g
+is solved in closed form, so the laminar limit is exact. The flow is Q_l = W_g mu Re / (2 rho), signed
+with the pressure difference; ``law="laminar"`` keeps only the laminar friction (no entrance loss), for
+comparison with the textbook annulus.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import cache
+
+import numpy as np
+import sympy as sp
+
+from ..core.symbols import sym
+from ..equations import gap_flow as gf
+
+#: Below this Reynolds number the friction is laminar to 1e-10 and the gap law is solved in closed form.
+RE_LAMINAR = 500.0
+RE_TABLE_TOP = 2e6
+_NODES = 1024
+
+
+@cache
+def _law_functions():
+    """G(Re) = Re^2 (K_g + f_D L/D_h) and dG/dRe, lambdified from the sympy gap law (numpy)."""
+    Re, K, ratio, e = sym("Re_g"), sym("K_g"), sp.Symbol("r", positive=True), sym("e_g")
+    G = gf.dimensionless().rhs.subs(sym("f_D"), gf.friction_factor().rhs).subs(sym("L_l"), ratio * sym("D_h"))
+    args = [Re, K, ratio, e]
+    return sp.lambdify(args, G, "numpy"), sp.lambdify(args, sp.diff(G, Re), "numpy"), sp.lambdify(
+        [e], gf.laminar_product(), "math")
+
+
+@cache
+def _table(ratio: float, K: float, eps: float):
+    """ln X_g nodes (uniform), ln Re and d ln Re / d ln X_g at them, for one gap shape (cached)."""
+    G, dG, _ = _law_functions()
+    re = np.geomspace(RE_LAMINAR, RE_TABLE_TOP, 40000)
+    lx = np.log(G(re, K, ratio, eps))
+    if np.any(np.diff(lx) <= 0):
+        raise RuntimeError("gap law: X_g(Re) is not increasing")
+    u = np.linspace(lx[0], lx[-1], _NODES)
+    r = np.exp(np.interp(u, lx, np.log(re)))
+    for _ in range(4):  # Newton on G(Re) = X
+        r = r - (G(r, K, ratio, eps) - np.exp(u)) / dG(r, K, ratio, eps)
+    slope = G(r, K, ratio, eps) / (r * dG(r, K, ratio, eps))
+    return u, np.log(r), slope
+
+
+@dataclass(frozen=True)
+class Gap:
+    """An annular gap: width W_g (mean circumference, m), clearance c_r (m), length L (m), eccentricity, and the
+    law (``"regimes"``: laminar to turbulent with entrance and exit losses; ``"laminar"``: the textbook annulus)."""
+
+    width: float
+    clearance: float
+    length: float
+    eccentricity: float = 0.0
+    law: str = "regimes"
+
+    def __post_init__(self):
+        if self.law not in ("regimes", "laminar"):
+            raise ValueError(f"gap law = {self.law!r} is not one of 'regimes' (the design) and 'laminar'")
+
+    @property
+    def hydraulic_diameter(self) -> float:
+        return 2 * self.clearance
+
+    @property
+    def loss_coefficient(self) -> float:
+        return gf.K_ENTRANCE_EXIT if self.law == "regimes" else 0.0
+
+    def _constants(self, rho: float, mu: float):
+        Dh = self.hydraulic_diameter
+        ratio = self.length / Dh
+        lam = _law_functions()[2](self.eccentricity) * ratio  # (f Re)_lam L / D_h
+        return 2 * rho * Dh**2 / mu**2, self.width * mu / (2 * rho), lam, ratio
+
+    def reynolds_si(self, dp, rho: float, mu: float):
+        """|Re| of the pressure flow at pressure differences ``dp`` (Pa; arrays)."""
+        if self.clearance == 0:
+            return np.zeros_like(np.asarray(dp, dtype=float))
+        kx, _, lam, ratio = self._constants(rho, mu)
+        X = kx * np.abs(np.asarray(dp, dtype=float))
+        K = self.loss_coefficient
+        low = (2 * X / (lam + np.sqrt(lam**2 + 4 * K * X)))  # K Re^2 + lam Re = X, the stable root
+        if self.law == "laminar":
+            return X / lam
+        u, lr, sl = _table(ratio, K, self.eccentricity)
+        h = u[1] - u[0]
+        s = (np.log(np.maximum(X, 1e-300)) - u[0]) / h
+        i = np.clip(s.astype(int), 0, len(u) - 2)
+        t = np.clip(s - i, 0.0, 1.0)
+        t2, t3 = t * t, t * t * t
+        ly = ((2 * t3 - 3 * t2 + 1) * lr[i] + (t3 - 2 * t2 + t) * sl[i] * h + (-2 * t3 + 3 * t2) * lr[i + 1]
+              + (t3 - t2) * sl[i + 1] * h)  # the cubic Hermite of the solver's scalar form
+        return np.where(X <= math.exp(u[0]), low, np.exp(ly))
+
+    def flow_si(self, dp, rho: float, mu: float):
+        """Q_l (m**3/s) from the higher pressure, at pressure differences ``dp`` (Pa; arrays)."""
+        dp = np.asarray(dp, dtype=float)
+        if self.clearance == 0:
+            return np.zeros_like(dp)
+        _, kq, _, _ = self._constants(rho, mu)
+        return np.sign(dp) * kq * self.reynolds_si(dp, rho, mu)
+
+    def scalar(self, rho: float, mu: float):
+        """``f(dp) -> (Q_l, dQ_l/d dp)`` for one pressure difference in plain Python (the solver's inner loop)."""
+        if self.clearance == 0:
+            return lambda dp: (0.0, 0.0)
+        kx, kq, lam, ratio = self._constants(rho, mu)
+        K = self.loss_coefficient
+        if self.law == "laminar":
+            g = kq * kx / lam
+            return lambda dp: (g * dp, g)
+        u, lr, sl = _table(ratio, K, self.eccentricity)
+        u0, h = float(u[0]), float(u[1] - u[0])
+        x_low = math.exp(u0)
+        lr, sl, last = lr.tolist(), sl.tolist(), len(u) - 2
+        exp, log, sqrt = math.exp, math.log, math.sqrt
+
+        def flow(dp):
+            X = kx * (dp if dp >= 0 else -dp)
+            if X <= x_low:
+                root = sqrt(lam * lam + 4 * K * X)
+                re = 2 * X / (lam + root)
+                dre = 1 / root  # d Re / d X of K Re^2 + lam Re = X
+            else:
+                s = (log(X) - u0) / h
+                i = min(int(s), last)
+                t = s - i
+                y0, y1, m0, m1 = lr[i], lr[i + 1], sl[i] * h, sl[i + 1] * h
+                t2, t3 = t * t, t * t * t
+                ly = (2 * t3 - 3 * t2 + 1) * y0 + (t3 - 2 * t2 + t) * m0 + (-2 * t3 + 3 * t2) * y1 + (t3 - t2) * m1
+                dly = ((6 * t2 - 6 * t) * y0 + (3 * t2 - 4 * t + 1) * m0 + (-6 * t2 + 6 * t) * y1
+                       + (3 * t2 - 2 * t) * m1) / h  # d ln Re / d ln X
+                re = exp(ly)
+                dre = re * dly / X
+            q = kq * re
+            return (q if dp >= 0 else -q), kq * dre * kx
+
+        return flow
+
+    def laminar_equivalent(self, re):
+        """Re* = 64 Re / (f_D Re)_lam, the Reynolds number the friction law reads (Jones 1976)."""
+        return 64 * np.asarray(re, dtype=float) / _law_functions()[2](self.eccentricity)
+
+
+def regime(re_star: float) -> str:
+    """The flow regime at a laminar-equivalent Reynolds number: laminar below 2000, turbulent above 4000."""
+    return "laminar" if re_star < 2000 else ("turbulent" if re_star > 4000 else "transitional")

@@ -1,0 +1,450 @@
+"""The motor: chambers and geometry taken from the module, ports, gaps, fluid; the right-hand side of eq. (24).
+
+Each module's double-acting piston has two chambers, A (extension: it grows while the cam rises) and B
+(retraction), of volumes V_A = V_0 + A_p z and V_B = V_0 + A_p (S - z) with the cam law of chapter 3.
+Each chamber's pressure obeys eq. (24) with the effective bulk modulus at its own pressure
+(:mod:`.stiffness`) and the net inflow Q of its ports (eq. 25, signed and regularised), the leakage past
+the piston to the other chamber with the piston's drag flow, and the leakage along the rotor's gland to
+the exhaust (:mod:`.gaps`). The geometry has one source: the liner bore and the rotor diameter from which
+the module's piston area is built; changing either (``with_(liner_bore=...)``) rebuilds the module.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+import warnings
+from dataclasses import dataclass, fields, replace
+from functools import cache, cached_property
+
+import numpy as np
+import pint
+import sympy as sp
+
+from ..axial_module import AxialModule
+from ..axial_module import design as axial_design
+from ..core.data import Parameter, load_parameters
+from ..core.quantities import arg, count, number, speed
+from ..core.symbols import sym
+from ..core.units import Q_, sigfig
+from ..equations import control_volume as cv
+from ..equations import get
+from ..fluid import water_si
+from ..kinematics import cam
+from . import solver
+from .gaps import Gap
+from .ports import PortTiming
+from .stiffness import ChamberFluid, liner_stiffness_si
+
+
+@cache
+def design() -> dict[str, Parameter]:
+    """The chapter's design data, ``data/control_volume.toml`` (cached)."""
+    return load_parameters("control_volume.toml")
+
+
+@cache
+def _orifice():
+    """The signed, regularised orifice of eq. (25) and its slope d Q / d dp, lambdified (math, numpy)."""
+    dp = sp.Symbol("dp", real=True)
+    k, p_cr = sp.symbols("k p_cr", positive=True)  # k = C_d A_0 sqrt(2/rho)
+    rel = cv.smooth_orifice().rhs
+    q = rel.subs({sym("P_b") - sym("P"): dp}).subs({sym("P_b"): dp + sym("P")})
+    q = sp.simplify(q.subs({sym("C_d") * sym("A_0") * sp.sqrt(2 / sym("rho")): k}))
+    q = sp.simplify(q.subs({sym("C_d"): k * sp.sqrt(sym("rho") / 2) / sym("A_0")})).subs(sym("p_cr"), p_cr)
+    if sp.simplify(q - k * dp / (dp**2 + p_cr**2) ** sp.Rational(1, 4)) != 0:
+        raise RuntimeError(f"orifice: {q}")
+    return (sp.lambdify([k, dp, p_cr], q, "math"), sp.lambdify([k, dp, p_cr], sp.diff(q, dp), "math"),
+            sp.lambdify([k, dp, p_cr], q, "numpy"))
+
+
+@cache
+def _eq24():
+    """dP/dtheta = beta_f / V (Q / omega - dV/dtheta), eq. (24), lambdified (math)."""
+    e = get(24).coherent.rhs
+    return sp.lambdify([sym(k) for k in ("beta_f", "V", "Q", "omega", "dV_dtheta")], e, "math")
+
+
+@dataclass(frozen=True)
+class MotorSI:
+    """The design values of a :class:`MotorModel` as SI floats, validated once."""
+
+    V_0: float
+    c_r: float
+    L_p: float
+    L_g: float
+    d_l: float
+    d_r: float
+    A_max: float
+    theta_r: float
+    theta_a: float
+    theta_o: float
+    C_d: float
+    p_cr: float
+    T_f: float
+    e_g: float
+    x_g0: float
+    n_g: float
+    K_c: float
+
+
+@dataclass(frozen=True)
+class OperatingPoint:
+    """One operating point, everything the right-hand side reads (SI floats): speed, pressures, water."""
+
+    omega: float
+    P_s: float
+    P_e: float
+    rho: float  # liquid density at the mean pressure: the ports' and the gaps' flows
+    mu: float  # viscosity at the mean pressure
+    vapour_pressure: float
+    fluid: ChamberFluid  # the chamber's stiffness at its own pressure
+    mean_bulk_modulus: float  # beta_e at the mean pressure (reported; the old model's constant modulus)
+
+    @property
+    def dp(self) -> float:
+        return self.P_s - self.P_e
+
+
+_MODULE_KEYS = ("law", "stroke", "cam_radius", "harmonics", "piston_mass", "friction")
+
+
+@dataclass(frozen=True)
+class MotorModel:
+    """A motor of ``modules`` identical axial modules with rotary valves, in water.
+
+    Fields are the design values of ``data/axial_module.toml`` (the module) and ``data/control_volume.toml``
+    (valves, clearances, water, the liner); build with :meth:`from_data`, change with :meth:`with_`.
+    """
+
+    module: AxialModule
+    modules: int
+    dead_volume: pint.Quantity
+    clearance: pint.Quantity
+    piston_length: pint.Quantity
+    gland_length: pint.Quantity
+    liner_bore: pint.Quantity
+    rotor_diameter: pint.Quantity
+    port_area: pint.Quantity
+    port_ramp: pint.Quantity
+    valve_advance: pint.Quantity
+    valve_overlap: pint.Quantity
+    discharge_coefficient: float
+    orifice_transition: pint.Quantity
+    temperature: pint.Quantity
+    eccentricity: float
+    free_gas: float
+    gas_exponent: float
+    liner_outer_diameter: pint.Quantity
+    liner_modulus: pint.Quantity
+    liner_poisson: float
+    #: The liquid's bulk modulus: "isentropic" (rho w^2, the design: a chamber is compressed in milliseconds)
+    #: or "isothermal" (1/kappa_T), to measure what the choice changes.
+    compression: str = "isentropic"
+    #: The gaps' law: "regimes" (laminar to turbulent, with entrance and exit losses; the design) or
+    #: "laminar" (the textbook annulus), to measure what the regime changes.
+    gap_law: str = "regimes"
+
+    def __post_init__(self):
+        if self.compression not in ("isentropic", "isothermal"):
+            raise ValueError(f"compression = {self.compression!r} is not one of 'isentropic' (the design) "
+                             "and 'isothermal'")
+        if self.gap_law not in ("regimes", "laminar"):
+            raise ValueError(f"gap_law = {self.gap_law!r} is not one of 'regimes' (the design) and 'laminar'")
+        count(self.modules, "modules")
+        si = self.si  # validates every design value
+        area = math.pi / 4 * (si.d_l**2 - si.d_r**2)
+        if abs(self.module.piston_area_si - area) > 1e-9 * area:
+            raise ValueError(f"the module's piston area {sigfig(Q_(self.module.piston_area_si, 'm**2').to('in**2').m)} "
+                             f"in^2 is not the annulus of liner_bore and rotor_diameter, {sigfig(Q_(area, 'm**2').to('in**2').m)} "
+                             "in^2: change the bore with with_(liner_bore=...), which rebuilds the module")
+        beta = math.pi / self.module.cam.harmonics
+        if si.theta_r > (beta + si.theta_o) / 2:
+            raise ValueError(f"port_ramp = {sigfig(math.degrees(si.theta_r))} deg is outside the valid range "
+                             f"(0, {sigfig(math.degrees((beta + si.theta_o) / 2))}] deg: a port must open fully "
+                             "before it closes again (half its open window)")
+        for name, value in (("valve_advance", si.theta_a), ("valve_overlap", si.theta_o)):
+            if abs(value) >= beta / 2:
+                raise ValueError(f"{name} = {sigfig(math.degrees(value))} deg is outside the valid range "
+                                 f"(-{sigfig(math.degrees(beta / 2))}, {sigfig(math.degrees(beta / 2))}) deg: half a "
+                                 "stroke either way")
+
+    @cached_property
+    def si(self) -> MotorSI:
+        """The design values as SI floats, each through the argument boundary once."""
+        bore = float(arg(self.liner_bore, "liner_bore", "d_l"))
+        outer = float(arg(self.liner_outer_diameter, "liner_outer_diameter", "d_o", low=bore))
+        E = float(arg(self.liner_modulus, "liner_modulus", "E_y"))
+        nu = float(number(self.liner_poisson, "liner_poisson", "nu_p", high=0.5))
+        return MotorSI(
+            V_0=float(arg(self.dead_volume, "dead_volume", "V_0")),
+            c_r=float(arg(self.clearance, "clearance", "c_r")),
+            L_p=float(arg(self.piston_length, "piston_length", "L_l")),
+            L_g=float(arg(self.gland_length, "gland_length", "L_l")),
+            d_l=bore, d_r=float(arg(self.rotor_diameter, "rotor_diameter", "d_r", high=bore)),
+            # A port larger than the bore it feeds is not a port; zero shuts it (the closed-chamber check).
+            A_max=float(arg(self.port_area, "port_area", "A_max", low=0.0, low_inclusive=True,
+                            high=math.pi / 4 * bore**2, high_inclusive=True)),
+            theta_r=float(arg(self.port_ramp, "port_ramp", "theta_r")),
+            theta_a=float(arg(self.valve_advance, "valve_advance", "theta_a")),
+            theta_o=float(arg(self.valve_overlap, "valve_overlap", "theta_o")),
+            C_d=float(number(self.discharge_coefficient, "discharge_coefficient", "C_d", high=1.0,
+                             high_inclusive=True)),
+            p_cr=float(arg(self.orifice_transition, "orifice_transition", "p_cr")),
+            # The liquid range of the water properties (pmcalc.fluid): 0 C to 370 C.
+            T_f=float(arg(self.temperature, "temperature", "T_f", low=273.15, low_inclusive=True, high=643.15,
+                          high_inclusive=True)),
+            e_g=float(number(self.eccentricity, "eccentricity", "e_g", high_inclusive=False)),
+            x_g0=float(number(self.free_gas, "free_gas", "x_g0", low=0.0, low_inclusive=False, high=0.1)),
+            n_g=float(number(self.gas_exponent, "gas_exponent", "n_g", high=1.4, high_inclusive=True)),
+            K_c=liner_stiffness_si(bore, outer, E, nu),
+        )
+
+    @classmethod
+    def from_data(cls, modules=None, **overrides) -> MotorModel:
+        """The motor of the data files; keywords override design values by name (module geometry included:
+        ``harmonics``, ``stroke``, ``cam_radius``, ``law``, ``friction``, ``piston_mass``, ``liner_bore``,
+        ``rotor_diameter``, and ``port_area``, ``clearance``, ``temperature``, ``eccentricity``, ...)."""
+        a = {k: p.value for k, p in axial_design().items()}
+        c = {k: p.value for k, p in design().items()}
+        own = {f.name for f in fields(cls)} - {"module", "modules"}
+        unknown = set(overrides) - own - set(_MODULE_KEYS)
+        if unknown:
+            raise TypeError(f"no design value {sorted(unknown)}; known: {sorted(own | set(_MODULE_KEYS))}")
+        for key in ("liner_bore", "rotor_diameter"):
+            c[key] = a[key]
+        a.update({k: v for k, v in overrides.items() if k in _MODULE_KEYS})
+        c.update({k: v for k, v in overrides.items() if k in own})
+        module = AxialModule.from_geometry(cam(a["law"], a["stroke"], a["cam_radius"], a["harmonics"]),
+                                           c["liner_bore"], c["rotor_diameter"], a["piston_mass"], a["friction"])
+        n = c["modules"] if modules is None else modules
+        kwargs = {k: c[k] for k in own if k in c}
+        for key in ("discharge_coefficient", "eccentricity", "free_gas", "gas_exponent", "liner_poisson"):
+            value = kwargs[key]
+            kwargs[key] = float(value.to("dimensionless").m) if isinstance(value, pint.Quantity) else float(value)
+        return cls(module=module, modules=count(n, "modules"), **kwargs)
+
+    def with_(self, **changes) -> MotorModel:
+        """A copy with some design values changed. The module's own values (``law``, ``stroke``, ``cam_radius``,
+        ``harmonics``, ``piston_mass``, ``friction``) and the bore and rotor rebuild the module, so that the
+        piston area and the gaps keep one geometry."""
+        module_changes = {k: changes.pop(k) for k in _MODULE_KEYS if k in changes}
+        geometry = {k: changes[k] for k in ("liner_bore", "rotor_diameter") if k in changes}
+        if module_changes or geometry:
+            if "module" in changes:
+                raise TypeError("give either module= or the module's values, not both")
+            c = self.module.cam
+            rebuilt_cam = c if not ({"law", "stroke", "cam_radius", "harmonics"} & set(module_changes)) else cam(
+                module_changes.get("law", c.law), module_changes.get("stroke", c.stroke),
+                module_changes.get("cam_radius", c.radius), module_changes.get("harmonics", c.harmonics))
+            changes["module"] = AxialModule.from_geometry(
+                rebuilt_cam, geometry.get("liner_bore", self.liner_bore), geometry.get("rotor_diameter",
+                                                                                     self.rotor_diameter),
+                module_changes.get("piston_mass", self.module.piston_mass),
+                module_changes.get("friction", self.module.friction))
+        return replace(self, **changes)
+
+    @property
+    def displacement(self):
+        """D = 2 m A_p S per module times the modules (in**3/rev)."""
+        return self.module.displacement * self.modules
+
+    # -- angle-dependent inputs (SI) ------------------------------------------------------------------------
+    @cached_property
+    def ports(self) -> PortTiming:
+        """The valve timing (one object for the arrays, the solver's scalar form and the quadrature's edges)."""
+        si = self.si
+        return PortTiming(self.module.cam.harmonics, si.A_max, si.theta_r, si.theta_a, si.theta_o)
+
+    def gaps(self) -> dict[str, Gap]:
+        """The piston's gap (liner and rotor lands in parallel, chamber to chamber) and the rotor's gland
+        (chamber to exhaust)."""
+        si = self.si
+        return {"piston": Gap(math.pi * (si.d_l + si.d_r), si.c_r, si.L_p, si.e_g, self.gap_law),
+                "gland": Gap(math.pi * si.d_r, si.c_r, si.L_g, si.e_g, self.gap_law)}
+
+    def period_si(self) -> float:
+        """One rise-return period of a module, 2 beta (rad)."""
+        return self.ports.period
+
+    def volumes_si(self, th):
+        """V_A, V_B (m**3) and dV_A/dtheta, dV_B/dtheta (m**3/rad) at rotor angles th."""
+        c, A = self.module.cam, self.module.piston_area_si
+        z, v = c.displacement_si(th), c.velocity_si(th)
+        V0 = self.si.V_0
+        return V0 + A * z, V0 + A * (c.stroke_si - z), A * v, -A * v
+
+    def port_areas_si(self, th):
+        """Open areas (m**2) of the ports supply-A, exhaust-A, supply-B, exhaust-B at rotor angles th."""
+        return self.ports.areas(th)
+
+    def edges_si(self) -> np.ndarray:
+        """The valve edges and the dwells in one period (rad): the quadrature's breakpoints."""
+        return self.ports.edges()
+
+    # -- the operating point ------------------------------------------------------------------------------------
+    def operating_point_si(self, omega: float, P_s: float, P_e: float) -> OperatingPoint:
+        """Water at the exhaust, the supply and their mean (IAPWS, cached), the chamber's fluid (SI floats)."""
+        si = self.si
+        states = {}
+        for name, p in (("exhaust_pressure", P_e), ("supply_pressure", P_s)):
+            try:
+                states[name] = water_si(si.T_f, p)
+            except ValueError as exc:
+                raise ValueError(f"{name} = {sigfig(Q_(p, 'Pa').to('psi').m)} psi: {exc}") from None
+        mean = water_si(si.T_f, 0.5 * (P_s + P_e))
+
+        def modulus(w):
+            return w.bulk_modulus if self.compression == "isentropic" else w.isothermal_bulk_modulus
+
+        lo, hi = states["exhaust_pressure"], states["supply_pressure"]
+        span = P_s - P_e
+        if span < 1e5:  # nearly equal pressures: the slope from a 1 MPa step
+            hi, span = water_si(si.T_f, P_e + 1e6), 1e6
+        K_0, K_1 = modulus(lo), (modulus(hi) - modulus(lo)) / span
+        fluid = ChamberFluid(K_0=K_0, K_1=K_1, P_e=P_e, p_v=lo.vapour_pressure, x_g0=si.x_g0, n_g=si.n_g,
+                             K_c=si.K_c)
+        return OperatingPoint(omega=omega, P_s=P_s, P_e=P_e, rho=mean.density, mu=mean.viscosity,
+                              vapour_pressure=lo.vapour_pressure, fluid=fluid,
+                              mean_bulk_modulus=float(fluid.beta_si(0.5 * (P_s + P_e))))
+
+    def system_si(self, op: OperatingPoint):
+        """The right-hand side and Jacobian of eq. (24) for both chambers as fast scalar functions
+        ``(theta, P) -> dP/dtheta`` and ``(theta, P) -> J``, the operating point bound in."""
+        q_orifice, dq_orifice, _ = _orifice()
+        eq24 = _eq24()
+        kin = self.module.cam.scalar_si()
+        A, S, V0 = self.module.piston_area_si, self.module.cam.stroke_si, self.si.V_0
+        areas = self.ports.scalar()
+        gaps = self.gaps()
+        piston, gland = gaps["piston"].scalar(op.rho, op.mu), gaps["gland"].scalar(op.rho, op.mu)
+        beta = op.fluid.scalar()
+        k = self.si.C_d * math.sqrt(2 / op.rho)
+        p_cr, P_s, P_e, omega = self.si.p_cr, op.P_s, op.P_e, op.omega
+        # The piston's drag flow, from A to B against its motion: -(W_g c_r / 2) U_w, U_w = omega dz/dtheta.
+        drag = -gaps["piston"].width * gaps["piston"].clearance / 2 * omega
+
+        def parts(th, P_A, P_B):
+            z, v = kin(th)
+            rise, ret = areas(th)  # supply-A and exhaust-B open on the rise, exhaust-A and supply-B on the return
+            V_A, V_B, dV = V0 + A * z, V0 + A * (S - z), A * v
+            ka, kr = k * rise, k * ret
+            q_ab, g_ab = piston(P_A - P_B)
+            q_ab += drag * v
+            q_gA, g_gA = gland(P_A - P_e)
+            q_gB, g_gB = gland(P_B - P_e)
+            Q_A = q_orifice(ka, P_s - P_A, p_cr) + q_orifice(kr, P_e - P_A, p_cr) - q_ab - q_gA
+            Q_B = q_orifice(kr, P_s - P_B, p_cr) + q_orifice(ka, P_e - P_B, p_cr) + q_ab - q_gB
+            return V_A, V_B, dV, ka, kr, Q_A, Q_B, g_ab, g_gA, g_gB
+
+        def rhs(th, P):
+            P_A, P_B = P
+            V_A, V_B, dV, _, _, Q_A, Q_B, *_ = parts(th, P_A, P_B)
+            return [eq24(beta(P_A)[0], V_A, Q_A, omega, dV), eq24(beta(P_B)[0], V_B, Q_B, omega, -dV)]
+
+        def jac(th, P):
+            P_A, P_B = P
+            V_A, V_B, dV, ka, kr, Q_A, Q_B, g_ab, g_gA, g_gB = parts(th, P_A, P_B)
+            b_A, db_A = beta(P_A)
+            b_B, db_B = beta(P_B)
+            dQA_dA = -dq_orifice(ka, P_s - P_A, p_cr) - dq_orifice(kr, P_e - P_A, p_cr) - g_ab - g_gA
+            dQB_dB = -dq_orifice(kr, P_s - P_B, p_cr) - dq_orifice(ka, P_e - P_B, p_cr) - g_ab - g_gB
+            return [[db_A / V_A * (Q_A / omega - dV) + b_A / V_A * dQA_dA / omega, b_A / V_A * g_ab / omega],
+                    [b_B / V_B * g_ab / omega, db_B / V_B * (Q_B / omega + dV) + b_B / V_B * dQB_dB / omega]]
+
+        return rhs, jac
+
+    def flows_si(self, op: OperatingPoint, th, P_A, P_B) -> dict:
+        """The ports' and gaps' flows (m**3/s, positive into the chamber for the ports; A to B and chamber to
+        exhaust for the gaps) at angles th and chamber pressures (arrays): the evaluation's integrands."""
+        _, _, q = _orifice()
+        a_sA, a_eA, a_sB, a_eB = self.port_areas_si(th)
+        k, p_cr = self.si.C_d * math.sqrt(2 / op.rho), self.si.p_cr
+        gaps = self.gaps()
+        v = self.module.cam.velocity_si(th)
+        drag = -gaps["piston"].width * gaps["piston"].clearance / 2 * op.omega * v
+        return dict(q_sA=q(k * a_sA, op.P_s - P_A, p_cr), q_eA=q(k * a_eA, op.P_e - P_A, p_cr),
+                    q_sB=q(k * a_sB, op.P_s - P_B, p_cr), q_eB=q(k * a_eB, op.P_e - P_B, p_cr),
+                    q_ab=gaps["piston"].flow_si(P_A - P_B, op.rho, op.mu) + drag, q_drag=drag,
+                    q_gA=gaps["gland"].flow_si(P_A - op.P_e, op.rho, op.mu),
+                    q_gB=gaps["gland"].flow_si(P_B - op.P_e, op.rho, op.mu))
+
+    def rhs_si(self, th, P, op: OperatingPoint):
+        """dP/dtheta of both chambers (Pa/rad) at rotor angle th, chamber pressures P = (P_A, P_B)."""
+        return np.array(self.system_si(op)[0](float(th), P), dtype=float)
+
+    def jacobian_si(self, th, P, op: OperatingPoint):
+        """The Jacobian of :meth:`rhs_si` with respect to (P_A, P_B), by the chain rule through eq. (24)."""
+        return np.array(self.system_si(op)[1](float(th), P), dtype=float)
+
+    def _quasi_steady_si(self, op: OperatingPoint, th: float) -> np.ndarray:
+        """Chamber pressures (Pa) at angle th of the rise if each chamber passed its volume rate through its open
+        port by eq. (25) alone: A below the supply, B above the exhaust. A start close to the cycle's own."""
+        _, _, dV_A, dV_B = self.volumes_si(th)
+        a_sA, _, _, a_eB = self.port_areas_si(th)
+        if a_sA <= 0 or a_eB <= 0:  # a port shut: no quasi-steady flow through it; start from the manifolds
+            return np.array([op.P_s, op.P_e])
+        C_d = self.si.C_d
+        drop_A = 0.5 * op.rho * (dV_A * op.omega / (C_d * a_sA)) ** 2
+        drop_B = 0.5 * op.rho * (dV_B * op.omega / (C_d * a_eB)) ** 2
+        return np.array([op.P_s - min(drop_A, op.dp), op.P_e + min(drop_B, op.dp)])
+
+    # -- the solve ---------------------------------------------------------------------------------------------------
+    def simulate(self, rotary_speed, supply_pressure, exhaust_pressure, *, rtol: float = 1e-6,
+                 periodic_tol: float = 1e-6, max_periods: int = 30, panels: int = 240, start=None,
+                 points: int = 3601, warn: bool = True):
+        """The periodic steady state at a constant rotor speed between a supply and an exhaust (absolute).
+
+        ``points`` is the number of angles of the returned arrays over a revolution (the means do not depend
+        on it: they are quadratures). ``start`` (a previous :class:`Run` of a nearby operating point)
+        warm-starts the periods from its chamber pressures at theta = 0; the periodicity is verified all
+        the same. Without it, the start is found by integrating the last quarter of a half-period from the
+        quasi-steady port pressures (``solver.COLD_START_TAIL``).
+
+        A point where the motor brakes (the shaft absorbs power: at high speed the ports cannot feed the
+        chambers) is solved and returned with ``regime == "brake"``, and ``warn`` raises a
+        ``RuntimeWarning`` that names the speed.
+
+        Raises ValueError for sealed chambers (no port and no clearance: their trapped mass, not the valves,
+        would set the pressures) and SolverError when the integrator fails or the cycle-to-cycle change of
+        the chamber pressures does not fall below ``periodic_tol`` of the differential pressure in
+        ``max_periods``.
+        """
+        from .results import Run, evaluate
+
+        for name, value, ok in (("rtol", rtol, 0 < rtol < 0.1), ("periodic_tol", periodic_tol, 0 < periodic_tol < 1),
+                                ("max_periods", max_periods, isinstance(max_periods, int) and max_periods >= 1),
+                                ("panels", panels, isinstance(panels, int) and panels >= 2),
+                                ("points", points, isinstance(points, int) and points >= 3)):
+            if not ok:
+                raise ValueError(f"{name} = {value!r} is outside the valid range (rtol and periodic_tol in (0, 0.1) "
+                                 "and (0, 1); max_periods >= 1, panels >= 2 and points >= 3 integers)")
+        if start is not None and not isinstance(start, Run):
+            raise TypeError(f"start = {start!r} must be a previous Run or None")
+        if self.si.A_max == 0 and self.si.c_r == 0:
+            raise ValueError("port_area = 0 in^2 and clearance = 0 in seal the chambers: no flow reaches them, so "
+                             "their trapped mass, not the supply and exhaust, would fix the pressures and there is "
+                             "no operating point to solve; give the ports an area or the piston a clearance")
+        omega = float(speed(rotary_speed))
+        if omega <= 0:
+            raise ValueError(f"rotary_speed = {sigfig(Q_(omega, 'rad/s').to('rpm').m)} rpm is outside the valid "
+                             "range (0, inf) rpm: the model runs at a constant, positive speed")
+        P_e = float(arg(exhaust_pressure, "exhaust_pressure", "P_e"))
+        P_s = float(arg(supply_pressure, "supply_pressure", "P_s", low=P_e))
+        op = self.operating_point_si(omega, P_s, P_e)
+        t0 = time.perf_counter()
+        rhs, jac = self.system_si(op)
+        y0 = None if start is None else start.start_state_si
+        sol, periods, change = solver.periodic(rhs, jac, self.period_si() / 2, op.dp,
+                                               lambda th: self._quasi_steady_si(op, th), rtol, periodic_tol,
+                                               max_periods, y0, upper=P_s + 10 * op.dp)
+        run = evaluate(self, op, sol, panels, points)
+        run = replace(run, periods=periods, cycle_change=change, converged=True,
+                      solve_seconds=time.perf_counter() - t0, start_state_si=tuple(sol.sol(np.array([0.0]))[:, 0]))
+        if warn and run.regime == "brake":
+            warnings.warn(f"rotary_speed = {sigfig(Q_(omega, 'rad/s').to('rpm').m)} rpm: the motor brakes "
+                          f"(mean torque {sigfig(run.mean_torque.to('ft*lbf').m)} ft*lbf, shaft power "
+                          f"{sigfig(run.shaft_power.to('hp').m)} hp): the ports cannot feed the chambers at this "
+                          "speed (the supply pressure is lost across them), so the rotor drives the pistons",
+                          RuntimeWarning, stacklevel=2)
+        return run

@@ -1,0 +1,97 @@
+"""The rotary valves' ports: one timing object for the open areas, in arrays and for one angle.
+
+Rotary valves keyed to the rotor connect chamber A to the supply and B to the exhaust on the rise, and the
+other way round on the return. Each port's open area is a smooth function of the rotor angle: shut outside
+its window, opening over the ramp theta_r after the window's start and closing over it before its end by
+the C1 smoothstep x^2 (3 - 2x), so that a port opening where another closes does not leak between them
+(zero lap means zero overlap). The switches are at the dwells less the advance theta_a; with overlap
+theta_o each port opens half the lap before the switch and closes half the lap after it (negative:
+underlap, both shut around the switch).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+
+def _smoothstep(x: float) -> float:
+    x = 0.0 if x < 0.0 else (1.0 if x > 1.0 else x)
+    return x * x * (3 - 2 * x)
+
+
+@dataclass(frozen=True)
+class PortTiming:
+    """The valve timing of a module of ``harmonics`` rises per revolution (all angles in rad, area in m**2)."""
+
+    harmonics: int
+    area: float  # A_max
+    ramp: float  # theta_r
+    advance: float  # theta_a
+    overlap: float  # theta_o
+
+    @property
+    def period(self) -> float:
+        """One rise-return period, 2 beta (rad)."""
+        return 2 * math.pi / self.harmonics
+
+    def windows(self) -> tuple[tuple[float, float], tuple[float, float]]:
+        """(start, end) of the rise window (supply to A, B to exhaust) and of the return window."""
+        beta, adv, half = self.period / 2, self.advance, self.overlap / 2
+        return (-adv - half, beta - adv + half), (beta - adv - half, self.period - adv + half)
+
+    def _ramp(self, start: float, end: float) -> float:
+        return min(self.ramp, 0.5 * (end - start))
+
+    def opening(self, phi, start: float, end: float) -> np.ndarray:
+        """A port's opening (0..1) on [start, end] of the periodic angle ``phi`` (arrays)."""
+        phi = np.asarray(phi, dtype=float)
+        out = np.zeros_like(phi)
+        ramp = self._ramp(start, end)
+        for k in (-1.0, 0.0, 1.0):
+            p = phi + k * self.period
+            up = np.clip((p - start) / ramp, 0.0, 1.0)
+            down = np.clip((end - p) / ramp, 0.0, 1.0)
+            out = out + np.minimum(up * up * (3 - 2 * up), down * down * (3 - 2 * down))
+        return np.clip(out, 0.0, 1.0)
+
+    def areas(self, th):
+        """Open areas (m**2) of the ports supply-A, exhaust-A, supply-B, exhaust-B at rotor angles ``th``."""
+        phi = np.mod(np.asarray(th, dtype=float), self.period)
+        (r0, r1), (t0, t1) = self.windows()
+        rise = self.area * self.opening(phi, r0, r1)
+        ret = self.area * self.opening(phi, t0, t1)
+        return rise, ret, ret, rise
+
+    def scalar(self):
+        """``f(th) -> (rise area, return area)`` for one angle in plain Python (the solver calls it per step):
+        a shifted angle outside a window adds exactly nothing, so only those inside are evaluated."""
+        period, area = self.period, self.area
+        (r0, r1), (t0, t1) = self.windows()
+        rr, tr = self._ramp(r0, r1), self._ramp(t0, t1)
+
+        def one(phi, start, end, ramp):
+            total = 0.0
+            for p in (phi - period, phi, phi + period):
+                if start < p < end:
+                    total += min(_smoothstep((p - start) / ramp), _smoothstep((end - p) / ramp))
+            return min(total, 1.0)
+
+        def areas(th):
+            phi = th % period
+            return area * one(phi, r0, r1, rr), area * one(phi, t0, t1, tr)
+
+        return areas
+
+    def edges(self) -> np.ndarray:
+        """The valve edges and the dwells in one period (rad): the quadrature's breakpoints."""
+        period = self.period
+        beta = period / 2
+        pts = [0.0, beta, period]
+        for centre in (0.0, beta):
+            for edge in (-self.advance - self.overlap / 2, -self.advance + self.overlap / 2):
+                for shift in (0.0, self.ramp, -self.ramp):
+                    pts.append(np.mod(centre + edge + shift, period))
+        return np.unique(np.clip(pts, 0.0, period))

@@ -1,0 +1,224 @@
+"""One solved operating point: means by quadrature, angle-resolved arrays, the regime and the checks.
+
+Means are integrals over the dense solution (composite Gauss-Legendre quadrature with breakpoints at the
+valve edges and the dwells), never sample means. The mechanics are those of chapter 3: the piston force
+of eq. (11) with the chamber pressures (p_1 = P_A, p_2 = P_B) and the piston's inertia, through the
+harmonic drive with friction (eqs. 12-15) to the rotor.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+import pint
+
+from .. import forces
+from ..core.quantities import result
+from ..core.units import Q_
+from .gaps import regime as gap_regime
+
+GAUSS = np.polynomial.legendre.leggauss(8)
+
+#: A chamber cavitates where free gas and vapour fill more than this share of it (a hundred times the nuclei
+#: at the exhaust pressure for the design's x_g0 = 1e-5).
+CAVITY_FLAG = 1e-3
+
+
+def _in_unit_interval(x: float):
+    """An efficiency: the ratio if it lies in (0, 1], else None (braking, or a chamber underfilled)."""
+    return float(x) if 0 < x <= 1 else None
+
+
+@dataclass(frozen=True)
+class Run:
+    """One solved operating point (quantities; angle-resolved arrays over one revolution of the motor)."""
+
+    theta: pint.Quantity
+    chamber_pressure: pint.Quantity  # rows: chamber A and B of module 1, of module 2, ...
+    supply_flow: pint.Quantity
+    torque: pint.Quantity
+    module_force: pint.Quantity  # F_A of each module (modules, angles)
+    cavity_volume: pint.Quantity  # V_g of chambers A and B of module 1 (2, angles)
+    mean_torque: pint.Quantity
+    mean_supply_flow: pint.Quantity
+    hydraulic_power: pint.Quantity
+    shaft_power: pint.Quantity
+    losses: dict
+    compression: pint.Quantity
+    min_pressure: pint.Quantity
+    max_pressure: pint.Quantity
+    vapour_pressure: pint.Quantity
+    ideal_flow: pint.Quantity
+    ideal_torque: pint.Quantity
+    max_cavity_volume: pint.Quantity
+    max_cavity_fraction: float
+    floor_reached: bool
+    #: The largest Reynolds number of each gap over the cycle (on D_h = 2 c_r) and its laminar-equivalent.
+    gap_reynolds: dict = field(default_factory=dict)
+    gap_regimes: dict = field(default_factory=dict)
+    #: Mean leakage of the motor: across the pistons (|A to B|, pressure and drag) and along the glands.
+    leakage_flows: dict = field(default_factory=dict)
+    mean_bulk_modulus: pint.Quantity = Q_(math.nan, "psi")
+    periods: int = 0
+    cycle_change: float = math.nan
+    converged: bool = False
+    solve_seconds: float = math.nan
+    start_state_si: tuple = ()  # the chamber pressures (Pa) at theta = 0 of the periodic state: a warm start
+    mean_exhaust_flow: pint.Quantity = Q_(math.nan, "gpm")
+    mean_compressibility_flow: pint.Quantity = Q_(math.nan, "gpm")
+    compression_direct: pint.Quantity = Q_(math.nan, "hp")
+
+    @property
+    def regime(self) -> str:
+        """"motor" where the shaft delivers power drawn from the supply; "brake" where it absorbs it."""
+        return "motor" if self.shaft_power.m > 0 and self.hydraulic_power.m > 0 else "brake"
+
+    @property
+    def cavitation(self) -> bool:
+        """True where free gas and vapour filled more than CAVITY_FLAG of a chamber during the cycle."""
+        return bool(self.max_cavity_fraction > CAVITY_FLAG)
+
+    @property
+    def ripple(self) -> float:
+        """(max - min) / |mean| of the rotor torque over the revolution."""
+        t = self.torque.to("ft*lbf").m
+        return float((t.max() - t.min()) / abs(t.mean()))
+
+    @property
+    def volumetric_efficiency(self):
+        """D N / Q_s in (0, 1], else None (braking, or chambers underfilled by cavitation)."""
+        return _in_unit_interval(self.ideal_flow / self.mean_supply_flow)
+
+    @property
+    def mechanical_efficiency(self):
+        """T / (dp D / 2 pi) in (0, 1], else None."""
+        return _in_unit_interval(self.mean_torque / self.ideal_torque)
+
+    @property
+    def efficiency(self):
+        """Shaft over hydraulic power in (0, 1], else None (braking)."""
+        return _in_unit_interval(self.shaft_power / self.hydraulic_power)
+
+    @property
+    def energy_balance(self) -> float:
+        """(hydraulic in - shaft - losses - compression) / hydraulic in, the compression by parts from the
+        pressures and volumes alone: zero to the quadrature's accuracy only if the solution is periodic and
+        satisfies eq. (24)."""
+        rest = self.hydraulic_power - self.shaft_power - sum(self.losses.values()) - self.compression
+        return float(rest / abs(self.hydraulic_power))
+
+
+def instantaneous_si(model, op, sol, th) -> dict:
+    """The instantaneous flows, powers and torque of one module at angles th (within one period), from a dense
+    solution ``sol`` (``sol.sol(th)`` gives the two chamber pressures): the integrands of the means (SI)."""
+    P_A, P_B = sol.sol(th)
+    fl = model.flows_si(op, th, P_A, P_B)
+    q_sA, q_eA, q_sB, q_eB, q_ab, q_gA, q_gB = (np.asarray(fl[k], dtype=float) * np.ones_like(th) for k in (
+        "q_sA", "q_eA", "q_sB", "q_eB", "q_ab", "q_gA", "q_gB"))
+    P_s, P_e, omega = op.P_s, op.P_e, op.omega
+    V_A, V_B, dV_A, dV_B = model.volumes_si(th)
+    mod = model.module
+    zdd = mod.cam.acceleration_si(th) * omega**2
+    force = forces.piston_reaction_si(mod.piston_area_si, P_A, P_B, mod.piston_mass_si, zdd)
+    phi = mod.cam.pressure_angle_si(th)
+    torque = forces.torque_si(force, phi, mod.cam.radius_si, mod.friction)
+    ideal_torque = forces.torque_si(force, phi, mod.cam.radius_si, 0.0)
+    supply = q_sA + q_sB  # volume flow in from the supply (per module)
+    exhaust_out = -(q_eA + q_eB) + q_gA + q_gB
+    # Powers per module (W). The hydraulic input is dp Q_s, the supply flow across the motor's differential
+    # pressure (the convention of a PDM's rating and of chapter 2), which does not depend on the absolute level.
+    hydraulic = (P_s - P_e) * supply
+    throttling = (P_s - P_A) * q_sA + (P_e - P_A) * q_eA + (P_s - P_B) * q_sB + (P_e - P_B) * q_eB
+    leakage = (P_A - P_B) * q_ab + (P_A - P_e) * q_gA + (P_B - P_e) * q_gB
+    friction = (ideal_torque - torque) * omega
+    # Energy stored by compressing the chambers' fluid, P V/beta_e dP/dt, and mass taken up, V/beta_e dP/dt.
+    # Over a periodic cycle their means equal those of -H(P) dV/dt and -G(P) dV/dt (by parts; G = int dP/beta_e,
+    # H = int P dP/beta_e): computed from the pressures and volumes alone, so that the balances check the
+    # solution, not only the algebra. The direct form, from the flows, is kept beside them for the check.
+    G_A, H_A = op.fluid.integrals(P_A)
+    G_B, H_B = op.fluid.integrals(P_B)
+    compression = -(H_A * dV_A + H_B * dV_B) * omega
+    compressibility = -(G_A * dV_A + G_B * dV_B) * omega
+    net_A, net_B = q_sA + q_eA - q_ab - q_gA, q_sB + q_eB + q_ab - q_gB
+    direct = P_A * (net_A - dV_A * omega) + P_B * (net_B - dV_B * omega)
+    kinetic = mod.piston_mass_si * zdd * mod.cam.velocity_si(th) * omega  # d(m zdot^2/2)/dt, zero over a cycle
+    # With the input dp Q_s, the exhaust's share of the compressed water, P_e (Q_s - Q_e), joins the compression
+    # term: together an O(dp/beta) remainder of the input, of either sign.
+    compression = compression - P_e * compressibility
+    direct = direct - P_e * (supply - exhaust_out)
+    cavity = np.vstack([op.fluid.cavity_fraction(P_A) * V_A, op.fluid.cavity_fraction(P_B) * V_B])
+    return dict(P_A=P_A, P_B=P_B, supply_flow=supply, force=force, torque=torque, hydraulic=hydraulic,
+                throttling=throttling, leakage=leakage, friction=friction, compression=compression + kinetic,
+                compression_direct=direct + kinetic, exhaust_flow=exhaust_out, compressibility_flow=compressibility,
+                piston_leak=np.abs(q_ab), gland_leak=q_gA + q_gB, piston_dp=P_A - P_B,
+                gland_dp=np.maximum(np.abs(P_A - P_e), np.abs(P_B - P_e)), cavity=cavity,
+                cavity_fraction=np.maximum(cavity[0] / V_A, cavity[1] / V_B))
+
+
+def evaluate(model, op, sol, panels: int, points: int | None = None) -> Run:
+    """Means by composite Gauss-Legendre quadrature over the dense solution; arrays for the figures."""
+    period = model.period_si()
+    edges = model.edges_si()
+    # The solver's own steps are breakpoints too: the dense output is one polynomial per step, so a sharp event
+    # the integrator resolved (a cavity collapsing) is resolved by the quadrature as well.
+    steps = getattr(sol, "steps", None)
+    if steps is not None:
+        edges = np.unique(np.concatenate([edges, steps]))
+    nodes, weights = [], []
+    x, wq = GAUSS
+    for a, b in zip(edges[:-1], edges[1:], strict=True):
+        if b - a < 1e-12 * period:
+            continue
+        n = max(1 if steps is not None else 2, int(math.ceil(panels * (b - a) / period)))
+        cuts = np.linspace(a, b, n + 1)
+        for lo, hi in zip(cuts[:-1], cuts[1:], strict=True):
+            nodes.append(0.5 * (hi - lo) * x + 0.5 * (hi + lo))
+            weights.append(0.5 * (hi - lo) * wq)
+    th = np.concatenate(nodes)
+    wts = np.concatenate(weights) / period  # a mean over the period
+    terms = instantaneous_si(model, op, sol, th)
+    mean = {k: float(np.sum(wts * terms[k])) for k in (
+        "torque", "supply_flow", "hydraulic", "throttling", "leakage", "friction", "compression",
+        "compression_direct", "exhaust_flow", "compressibility_flow", "piston_leak", "gland_leak")}
+    omega, m = op.omega, model.modules
+    grid = np.linspace(0.0, 2 * math.pi, 3601 if points is None else points)
+    phases = np.arange(m) * (period / 2) / m
+    per_module = [instantaneous_si(model, op, sol, np.mod(grid - p, period)) for p in phases]
+    torque = sum(t["torque"] for t in per_module)
+    flow = sum(t["supply_flow"] for t in per_module)
+    pressures = np.concatenate([np.vstack([t["P_A"], t["P_B"]]) for t in per_module])
+    dp = op.P_s - op.P_e
+    D = model.module.displacement_si  # m**3/rev per module
+    gaps = model.gaps()
+    reynolds, regimes = {}, {}
+    for name, key in (("piston", "piston_dp"), ("gland", "gland_dp")):
+        re = float(np.max(gaps[name].reynolds_si(terms[key], op.rho, op.mu)))
+        reynolds[name] = re
+        regimes[name] = gap_regime(float(gaps[name].laminar_equivalent(re)))
+    p_min = min(terms["P_A"].min(), terms["P_B"].min())
+    return Run(
+        theta=Q_(np.degrees(grid), "deg"), chamber_pressure=result(pressures, "P"),
+        supply_flow=result(flow, "Q"), torque=result(torque, "T_r"), module_force=result(
+            np.vstack([t["force"] for t in per_module]), "F_A"),
+        cavity_volume=result(per_module[0]["cavity"], "V_g"),
+        mean_torque=result(m * mean["torque"], "T_bar"), mean_supply_flow=result(m * mean["supply_flow"], "Q"),
+        hydraulic_power=result(m * mean["hydraulic"], "P_h"), shaft_power=result(m * mean["torque"] * omega, "P_m"),
+        losses={name: result(m * mean[name], "P_h") for name in ("throttling", "leakage", "friction")},
+        compression=result(m * mean["compression"], "P_h"),
+        compression_direct=result(m * mean["compression_direct"], "P_h"),
+        min_pressure=result(p_min, "P"),
+        max_pressure=result(max(terms["P_A"].max(), terms["P_B"].max()), "P"),
+        vapour_pressure=result(op.vapour_pressure, "p_v"),
+        ideal_flow=result(m * D * omega / (2 * math.pi), "Q"),
+        ideal_torque=result(m * dp * D / (2 * math.pi), "T_bar"),
+        max_cavity_volume=result(float(np.max(terms["cavity"])), "V_g"),
+        max_cavity_fraction=float(np.max(terms["cavity_fraction"])),
+        floor_reached=bool(p_min <= op.fluid.floor * (1 + 1e-12)),
+        gap_reynolds=reynolds, gap_regimes=regimes,
+        leakage_flows={"piston": result(m * mean["piston_leak"], "Q_l"), "gland": result(m * mean["gland_leak"], "Q_l")},
+        mean_bulk_modulus=result(op.mean_bulk_modulus, "beta_e"),
+        mean_exhaust_flow=result(m * mean["exhaust_flow"], "Q"),
+        mean_compressibility_flow=result(m * mean["compressibility_flow"], "Q"),
+    )

@@ -1,0 +1,109 @@
+"""The periodic solve: an implicit, error-controlled integrator and the search for the periodic state.
+
+The integrator is scipy's Radau IIA (order 5, dense output) with its 2 x 2 Newton systems solved on the
+explicit inverse (:class:`SmallRadau`). The periodic steady state is reached half-period by half-period:
+the return stroke mirrors the rise (cam law, valves, gaps and fluid are symmetric), so chamber A on the
+return is chamber B on the rise, and the state after half a period with its chambers swapped is the next
+start; periodic when it equals the current start to ``periodic_tol`` of the differential pressure.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from scipy.integrate import Radau, solve_ivp
+from scipy.linalg import lu_factor, lu_solve
+from scipy.sparse import issparse
+
+from ..core.units import sigfig
+
+
+class SolverError(RuntimeError):
+    """The integration failed or did not reach a periodic steady state."""
+
+
+class SmallRadau(Radau):
+    """scipy's Radau IIA (order 5, error-controlled, dense output) for a system of two states, its linear
+    algebra done on the explicit 2 x 2 inverse instead of scipy.linalg's LU.
+
+    The method, its error control and its step-size rule are scipy's; only how the real and the complex
+    2 x 2 Newton systems of each step are solved changes (the explicit inverse: the same solutions to
+    rounding). For a system this small the LU helpers' per-call checks cost more than the algebra. A
+    singular (or non-finite) iteration matrix falls back to the LU.
+    """
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        if self.n != 2 or issparse(self.J):
+            return
+
+        def lu(A):
+            self.nlu += 1
+            a, b, c, d = A[0, 0], A[0, 1], A[1, 0], A[1, 1]
+            det = a * d - b * c
+            if det == 0 or not np.isfinite(det):
+                return None, lu_factor(A)
+            return np.array([[d, -b], [-c, a]]) / det, None
+
+        def solve_lu(LU, rhs):
+            inverse, factors = LU
+            return inverse.dot(rhs) if factors is None else lu_solve(factors, rhs)
+
+        self.lu, self.solve_lu = lu, solve_lu
+
+
+#: The fraction of a half-period integrated from the quasi-steady pressures to find a cold start.
+COLD_START_TAIL = 0.25
+
+#: The integrator of the periodic solve (an ``OdeSolver`` class for ``solve_ivp``); the benchmark swaps in
+#: scipy's ``Radau`` to measure what SmallRadau gains.
+INTEGRATOR = SmallRadau
+
+
+class FullPeriod:
+    """The periodic solution over a whole period from its first half: on the return the chambers swap."""
+
+    def __init__(self, half, beta):
+        self.half, self.beta = half, beta
+        ts = np.asarray(getattr(half, "ts", ()), dtype=float)
+        #: The integrator's step boundaries over the whole period (the quadrature's breakpoints).
+        self.steps = np.concatenate([ts, ts + beta]) if ts.size else None
+
+    def sol(self, th):
+        th = np.asarray(th, dtype=float)
+        first = th < self.beta
+        a = self.half(np.where(first, th, th - self.beta))
+        return np.where(first, a, a[::-1])
+
+
+def periodic(rhs, jac, beta: float, dp: float, cold_start, rtol: float, periodic_tol: float, max_periods: int,
+             y0=None, upper: float = math.inf):
+    """Integrate half-periods of length ``beta`` until the swapped end state equals the start.
+
+    ``cold_start(theta)`` gives the quasi-steady chamber pressures at angle theta, from which the last
+    ``COLD_START_TAIL`` of a half-period is integrated to find the start (the open ports wipe out the
+    chambers' memory within a few degrees, so this lands on the periodic state to the tolerance); ``y0`` is
+    a warm start instead. Returns (solution over a period, periods taken, last cycle-to-cycle change).
+    """
+    atol = 1e-9 * dp
+    if y0 is not None:
+        y = np.clip(np.asarray(y0, dtype=float), 1.0, upper)
+    else:
+        th0 = (1 - COLD_START_TAIL) * beta
+        warm_up = solve_ivp(rhs, (th0, beta), cold_start(th0), method=INTEGRATOR, jac=jac, rtol=rtol, atol=atol)
+        y = warm_up.y[::-1, -1] if warm_up.success else cold_start(0.0)
+    change = math.inf
+    for k in range(1, 2 * max_periods + 1):
+        sol = solve_ivp(rhs, (0.0, beta), y, method=INTEGRATOR, jac=jac, rtol=rtol, atol=atol, dense_output=True)
+        if not sol.success:
+            raise SolverError(f"the chamber pressures could not be integrated ({sol.message}); check "
+                              "port_area, dead_volume and the pressures")
+        end = sol.y[::-1, -1]  # swapped: the start of the next half-period
+        change = float(np.max(np.abs(end - y)) / dp)
+        y = end
+        if change < periodic_tol:
+            return FullPeriod(sol.sol, beta), (k + 1) // 2, change
+    raise SolverError(f"no periodic steady state after {max_periods} periods: the chamber pressures still "
+                      f"changed by {sigfig(change, 3)} of the differential pressure over the last half "
+                      f"(tolerance {periodic_tol}); check port_area, valve timing and rtol")
