@@ -32,6 +32,7 @@ from timing import median_time  # noqa: E402
 
 from pmcalc import Q_  # noqa: E402
 from pmcalc import control_volume as cvm  # noqa: E402
+from pmcalc.control_volume import solver  # noqa: E402
 
 N, PS, PE = Q_(200, "rpm"), Q_(2600, "psi"), Q_(2000, "psi")
 
@@ -45,7 +46,7 @@ def baseline(model: cvm.MotorModel, periods: int):
     def rhs(th, P):
         return np.concatenate([model.rhs_si(th - p, P[2 * k:2 * k + 2], op) for k, p in enumerate(phases)])
 
-    y0 = np.tile([op["P_s"], op["P_e"]], model.modules)
+    y0 = np.tile([op.P_s, op.P_e], model.modules)
     # Integrate one period beyond the one averaged, so that every module's phase-shifted period lies inside.
     sol = solve_ivp(rhs, (0.0, (periods + 1) * period), y0, dense_output=True)
     x, w = np.polynomial.legendre.leggauss(8)
@@ -81,12 +82,12 @@ def main(run_map: bool = False, run_baseline: bool = True):
               f"{100 * abs(base_torque - ours) / ours:.3f} %")
 
     # The same solve with scipy's Radau: what the 2 x 2 linear algebra of SmallRadau saves.
-    cvm.INTEGRATOR = Radau
+    solver.INTEGRATOR = Radau
     try:
         t_scipy = median_time(lambda: model.simulate(N, PS, PE, rtol=1e-6), repeat=5, number=1)
         other = model.simulate(N, PS, PE, rtol=1e-6).mean_torque.to("N*m").m
     finally:
-        cvm.INTEGRATOR = cvm.SmallRadau
+        solver.INTEGRATOR = cvm.SmallRadau
     print(f"  the same solve with scipy's Radau: {t_scipy:.3f} s; ratio {t_scipy / t_ours:.2f}; mean torques "
           f"differ by {abs(other - ours) / ours:.1e}")
 

@@ -155,9 +155,10 @@ class MotorModel:
         si = self.si  # validates every design value
         area = math.pi / 4 * (si.d_l**2 - si.d_r**2)
         if abs(self.module.piston_area_si - area) > 1e-9 * area:
-            raise ValueError(f"the module's piston area {sigfig(Q_(self.module.piston_area_si, 'm**2').to('in**2').m)} "
-                             f"in^2 is not the annulus of liner_bore and rotor_diameter, {sigfig(Q_(area, 'm**2').to('in**2').m)} "
-                             "in^2: change the bore with with_(liner_bore=...), which rebuilds the module")
+            have, want = (sigfig(Q_(a, "m**2").to("in**2").m) for a in (self.module.piston_area_si, area))
+            raise ValueError(f"the module's piston area {have} in^2 is not the annulus of liner_bore and "
+                             f"rotor_diameter, {want} in^2: change the bore with with_(liner_bore=...), which "
+                             "rebuilds the module")
         beta = math.pi / self.module.cam.harmonics
         if si.theta_r > (beta + si.theta_o) / 2:
             raise ValueError(f"port_ramp = {sigfig(math.degrees(si.theta_r))} deg is outside the valid range "

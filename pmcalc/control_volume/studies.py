@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import math
 import sys
-import warnings
 from concurrent.futures import Executor
 from dataclasses import dataclass
 

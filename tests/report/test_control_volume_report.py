@@ -54,6 +54,8 @@ def test_explorer_resolves_and_reports_bad_input():
     assert ex.result.mean_torque.m > first
     x, y = ex._lines["T"].get_data()
     assert np.asarray(y) == pytest.approx(ex.result.torque.to("ft*lbf").m)
+    cold = ex.result.volumetric_efficiency
     ex.controls["temperature"].value = 300.0
-    assert ex.result.volumetric_efficiency < 0.8  # the water thins about tenfold: leakage grows
+    assert ex.result.volumetric_efficiency < cold - 0.05  # the water thins about tenfold: leakage grows
+    assert "turbulent" in ex._html()
     assert "mean torque" in ex.summary()

@@ -17,6 +17,10 @@ from ...core.units import Q_, sigfig
 from .base import Explorer, fit_limits, html_error, html_table, slider
 
 
+def _pct(x) -> str:
+    return "–" if x is None else f"{100 * x:.1f} %"
+
+
 class ControlVolumeExplorer(Explorer):
     """Widgets in, a re-solved operating point out. ``draw=False`` skips the figure (fast tests)."""
 
@@ -74,7 +78,7 @@ class ControlVolumeExplorer(Explorer):
             # start from the last solution for a slider step: 51 against 62 ms for 10 rpm.
             self.result = self._model().simulate(Q_(c["rotary_speed"].value, "rpm"),
                                                  pe + Q_(c["differential_pressure"].value, "psi"), pe,
-                                                 rtol=self.rtol, periodic_tol=1e-4)
+                                                 rtol=self.rtol, periodic_tol=1e-4, warn=False)  # shown: BRAKE
             self.error = ""
         except (ValueError, SolverError) as exc:
             self.result, self.error = None, str(exc)
@@ -100,10 +104,13 @@ class ControlVolumeExplorer(Explorer):
         r = self.result
         rows = [("mean torque", f"{r.mean_torque.to('ft*lbf').m:.1f} ft&middot;lbf (ripple {100 * r.ripple:.1f} %)"),
                 ("mean supply flow", f"{r.mean_supply_flow.to('gpm').m:.2f} gpm"),
-                ("efficiency", f"volumetric {100 * r.volumetric_efficiency:.1f} %, mechanical "
-                               f"{100 * r.mechanical_efficiency:.1f} %, overall {100 * r.efficiency:.1f} %"),
+                ("regime", "motor" if r.regime == "motor" else "BRAKE: the ports cannot feed the chambers"),
+                ("efficiency", f"volumetric {_pct(r.volumetric_efficiency)}, mechanical "
+                               f"{_pct(r.mechanical_efficiency)}, overall {_pct(r.efficiency)}"),
                 ("chamber pressure", f"{r.min_pressure.to('psi').m:.0f} to {r.max_pressure.to('psi').m:.0f} psi"
-                                     + (" (below the vapour pressure!)" if r.cavitation else ""))]
+                                     + (f" (cavitates: up to {r.max_cavity_volume.to('in**3').m:.3f} in&sup3; of "
+                                        "vapour and gas)" if r.cavitation else "")),
+                ("gaps", ", ".join(f"{k} Re {v:.0f} ({r.gap_regimes[k]})" for k, v in r.gap_reynolds.items()))]
         return html_table(rows)
 
     def summary(self) -> str:
@@ -111,4 +118,5 @@ class ControlVolumeExplorer(Explorer):
             return f"no solution: {self.error}"
         r = self.result
         return (f"mean torque {sigfig(r.mean_torque.to('ft*lbf').m)} ft·lbf, ripple {sigfig(100 * r.ripple, 3)} %, "
-                f"mean flow {sigfig(r.mean_supply_flow.to('gpm').m)} gpm, overall efficiency {sigfig(r.efficiency, 3)}")
+                f"mean flow {sigfig(r.mean_supply_flow.to('gpm').m)} gpm, overall efficiency "
+                f"{'–' if r.efficiency is None else sigfig(r.efficiency, 3)} ({r.regime})")

@@ -72,22 +72,29 @@ def draw_figure14(model: MotorModel, run: Run, fig=None):
     return fig
 
 
+def _eff(x, digits=4) -> str:
+    """An efficiency, or '–' where the model reports none (braking, underfilled chambers)."""
+    return "–" if x is None or x != x else sigfig(x, digits)
+
+
 def figure14_summary(model: MotorModel, run: Run) -> str:
     """The key numbers of Figure 14 (3-4 significant digits)."""
+    gaps = ", ".join(f"{k} Re {sigfig(v, 3)} ({run.gap_regimes[k]})" for k, v in run.gap_reynolds.items())
     losses = ", ".join(f"{k} {sigfig(v.to('hp').m, 3)}" for k, v in run.losses.items())
     return "\n".join([
         f"Figure 14 summary: {model.modules} modules, periodic steady state in {run.periods} period(s) "
-        f"(cycle-to-cycle change {'below' if run.cycle_change < 1e-6 else 'ABOVE'} 1e-6 of dp)",
+        f"(cycle-to-cycle change {'below' if run.cycle_change < 1e-6 else 'ABOVE'} 1e-6 of dp); regime: {run.regime}",
         f"  chamber pressure {sigfig(run.min_pressure.to('psi').m)} to {sigfig(run.max_pressure.to('psi').m)} psi "
         f"(vapour pressure {sigfig(run.vapour_pressure.to('psi').m, 3)} psi; cavitation: "
-        f"{'yes' if run.cavitation else 'no'})",
+        f"{'yes' if run.cavitation else 'no'}, largest cavity {sigfig(run.max_cavity_volume.to('in**3').m, 3)} in^3)",
+        f"  gaps: {gaps}; leakage {sigfig(sum(v.to('gpm').m for v in run.leakage_flows.values()), 4)} gpm",
         f"  mean supply flow {sigfig(run.mean_supply_flow.to('gpm').m)} gpm (ideal D N "
-        f"{sigfig(run.ideal_flow.to('gpm').m)}), volumetric efficiency {sigfig(run.volumetric_efficiency, 4)}",
+        f"{sigfig(run.ideal_flow.to('gpm').m)}), volumetric efficiency {_eff(run.volumetric_efficiency)}",
         f"  mean torque {sigfig(run.mean_torque.to('ft*lbf').m)} ft·lbf (dp D/2pi "
         f"{sigfig(run.ideal_torque.to('ft*lbf').m)}), ripple {sigfig(100 * run.ripple, 3)} %, "
-        f"mechanical efficiency {sigfig(run.mechanical_efficiency, 4)}",
+        f"mechanical efficiency {_eff(run.mechanical_efficiency)}",
         f"  power: hydraulic {sigfig(run.hydraulic_power.to('hp').m)} hp, shaft {sigfig(run.shaft_power.to('hp').m)} "
-        f"hp, overall efficiency {sigfig(run.efficiency, 4)}",
+        f"hp, overall efficiency {_eff(run.efficiency)}",
         f"  losses [hp]: {losses}; compression {sigfig(run.compression.to('hp').m, 3)}; "
         f"energy balance closes to {'better' if abs(run.energy_balance) < 1e-4 else 'WORSE'} than 1e-4 of the input",
     ])
@@ -100,7 +107,8 @@ def study_table(rows: list[StudyRow], title: str):
                 "ripple [%]": sigfig(100 * r.ripple, 3), "peak P [psi]": sigfig(r.max_pressure.to("psi").m, 4),
                 "least P [psi]": sigfig(r.min_pressure.to("psi").m, 4),
                 "mean flow [gpm]": sigfig(r.mean_supply_flow.to("gpm").m, 4),
-                "throttling [hp]": sigfig(r.throttling.to("hp").m, 3), "efficiency": sigfig(r.efficiency, 4)}
+                "throttling [hp]": sigfig(r.throttling.to("hp").m, 3), "efficiency": _eff(r.efficiency),
+                "cavity [in³]": sigfig(r.max_cavity_volume.to("in**3").m, 3)}
                for r in rows]
     return markdown(pd.DataFrame(records), title, index=False)
 
@@ -161,7 +169,7 @@ def performance_table(maps: dict):
                 records.append({"water": label, "speed [rpm]": sigfig(n), "dp [psi]": sigfig(dp),
                                 "flow [gpm]": sigfig(mp["mean_supply_flow"].to("gpm").m[i, j], 3),
                                 "torque [ft·lbf]": sigfig(mp["mean_torque"].to("ft*lbf").m[i, j], 4),
-                                "volumetric": sigfig(mp["volumetric_efficiency"][i, j], 3),
-                                "mechanical": sigfig(mp["mechanical_efficiency"][i, j], 3),
-                                "overall": sigfig(mp["efficiency"][i, j], 3)})
+                                "volumetric": _eff(mp["volumetric_efficiency"][i, j], 3),
+                                "mechanical": _eff(mp["mechanical_efficiency"][i, j], 3),
+                                "overall": _eff(mp["efficiency"][i, j], 3)})
     return markdown(pd.DataFrame(records), "Performance of the axial motor", index=False)
