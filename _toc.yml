@@ -13,6 +13,7 @@ parts:
       - file: chapters/02_reference_pdm
       - file: chapters/03_piston_motors
       - file: chapters/04_control_volume
+      - file: chapters/04a_verification
       - file: chapters/05_rotary_module
       - file: chapters/06_conclusions
   - caption: Sources
