@@ -72,20 +72,26 @@ def test_mass_is_conserved_over_a_cycle(run):
     assert net == pytest.approx(run.mean_compressibility_flow.to("gpm").m, abs=1e-5 * run.mean_supply_flow.m)
 
 
-def test_a_cold_start_needs_one_verified_half_period(model, monkeypatch):
+@pytest.mark.parametrize("engine", ["compiled", "scipy"])
+def test_a_cold_start_needs_one_verified_half_period(model, monkeypatch, engine):
     # The quarter-period warm-up from (P_s, P_e) lands on the periodic state to the tolerance: one verified
     # half-period after it, and the same state as a solve that keeps integrating whole half-periods.
+    import pmcalc.control_volume.compiled as cm
     import pmcalc.control_volume.solver as cvm
 
     calls = []
-    real = cvm.solve_ivp
-    monkeypatch.setattr(cvm, "solve_ivp", lambda *a, **k: calls.append(a[1]) or real(*a, **k))
-    cold = model.simulate(N, PS, PE, rtol=1e-8, periodic_tol=1e-7)
+    if engine == "scipy":
+        real = cvm.solve_ivp
+        monkeypatch.setattr(cvm, "solve_ivp", lambda *a, **k: calls.append(a[1]) or real(*a, **k))
+    else:
+        real = cm.integrate
+        monkeypatch.setattr(cm, "integrate", lambda *a: calls.append(a[:2]) or real(*a))
+    cold = model.simulate(N, PS, PE, rtol=1e-8, periodic_tol=1e-7, engine=engine)
     beta = model.period_si() / 2
     assert [round((t1 - t0) / beta, 6) for t0, t1 in calls] == [0.25, 1.0]
     monkeypatch.setattr(cvm, "COLD_START_TAIL", 1.0)  # a whole half-period of warm-up
     calls.clear()
-    whole = model.simulate(N, PS, PE, rtol=1e-8, periodic_tol=1e-7)
+    whole = model.simulate(N, PS, PE, rtol=1e-8, periodic_tol=1e-7, engine=engine)
     assert calls[0][0] == 0.0
     assert cold.mean_torque.m == pytest.approx(whole.mean_torque.m, rel=1e-7)
     assert cold.mean_supply_flow.m == pytest.approx(whole.mean_supply_flow.m, rel=1e-6)
@@ -251,9 +257,9 @@ def test_small_radau_gives_scipys_solution(model, monkeypatch):
 
     import pmcalc.control_volume.solver as cvm
 
-    ours = model.simulate(N, PS, PE, rtol=1e-6)
+    ours = model.simulate(N, PS, PE, rtol=1e-6, engine="scipy")
     monkeypatch.setattr(cvm, "INTEGRATOR", Radau)
-    scipys = model.simulate(N, PS, PE, rtol=1e-6)
+    scipys = model.simulate(N, PS, PE, rtol=1e-6, engine="scipy")
     assert ours.mean_torque.m == pytest.approx(scipys.mean_torque.m, rel=1e-7)
     assert ours.mean_supply_flow.m == pytest.approx(scipys.mean_supply_flow.m, rel=1e-6)
     assert ours.periods == scipys.periods

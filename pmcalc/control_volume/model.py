@@ -355,6 +355,41 @@ class MotorModel:
 
         return rhs, jac
 
+    def compiled_si(self, op: OperatingPoint):
+        """The parameter array and gap tables of the compiled right-hand side (:mod:`.compiled`): the same
+        values :meth:`system_si` binds, in the layout :data:`.compiled.LAYOUT` defines."""
+        from . import compiled
+        from .gaps import _table
+
+        si, ports = self.si, self.ports
+        (r0, r1), (t0, t1) = ports.windows()
+        gaps = self.gaps()
+        values = dict(law=compiled.LAWS.index(self.module.cam.law), S=self.module.cam.stroke_si,
+                      m=self.module.cam.harmonics, A=self.module.piston_area_si, V0=si.V_0, period=ports.period,
+                      A_max=si.A_max, r0=r0, r1=r1, rr=ports._ramp(r0, r1), t0=t0, t1=t1, tr=ports._ramp(t0, t1),
+                      k=si.C_d * math.sqrt(2 / op.rho), p_cr=si.p_cr, P_s=op.P_s, P_e=op.P_e, omega=op.omega,
+                      drag=-gaps["piston"].width * gaps["piston"].clearance / 2 * op.omega,
+                      K0=op.fluid.K_0, K1=op.fluid.K_1, p_v=op.fluid.p_v, x_g0=op.fluid.x_g0, n_g=op.fluid.n_g,
+                      K_c=op.fluid.K_c, floor=op.fluid.floor)
+        tabs = []
+        for prefix, gap in (("p_", gaps["piston"]), ("g_", gaps["gland"])):
+            if gap.clearance == 0:
+                mode, consts, table = compiled.GAP_SHUT, (1.0, 0.0, 1.0, 0.0), (np.zeros(2), np.zeros(1), np.zeros(2))
+            else:
+                kx, kq, lam, ratio = gap._constants(op.rho, op.mu)
+                consts = (kx, kq, lam, gap.loss_coefficient)
+                mode = compiled.GAP_LAMINAR if gap.law == "laminar" else compiled.GAP_TABLE
+                table = _table(ratio, gap.loss_coefficient, gap.eccentricity) if mode == compiled.GAP_TABLE else (
+                    np.zeros(2), np.zeros(2), np.zeros(2))
+            u, lr, sl = table
+            values.update({prefix + "kx": consts[0], prefix + "kq": consts[1], prefix + "lam": consts[2],
+                           prefix + "K": consts[3], prefix + "u0": u[0], prefix + "h": (u[1] - u[0]) if len(u) > 1
+                           else 1.0, prefix + "xlow": math.exp(u[0]) if mode == compiled.GAP_TABLE else 0.0,
+                           prefix + "mode": mode})
+            tabs += [np.ascontiguousarray(lr, dtype=float), np.ascontiguousarray(sl if len(sl) == len(lr) else
+                                                                                  np.zeros_like(lr), dtype=float)]
+        return compiled.pack(values), tuple(tabs)
+
     def flows_si(self, op: OperatingPoint, th, P_A, P_B) -> dict:
         """The ports' and gaps' flows (m**3/s, positive into the chamber for the ports; A to B and chamber to
         exhaust for the gaps) at angles th and chamber pressures (arrays): the evaluation's integrands."""
@@ -393,7 +428,7 @@ class MotorModel:
     # -- the solve ---------------------------------------------------------------------------------------------------
     def simulate(self, rotary_speed, supply_pressure, exhaust_pressure, *, rtol: float = 1e-6,
                  periodic_tol: float = 1e-6, max_periods: int = 30, panels: int = 240, start=None,
-                 points: int = 3601, warn: bool = True):
+                 points: int = 3601, warn: bool = True, engine: str = "compiled"):
         """The periodic steady state at a constant rotor speed between a supply and an exhaust (absolute).
 
         ``points`` is the number of angles of the returned arrays over a revolution (the means do not depend
@@ -401,6 +436,10 @@ class MotorModel:
         warm-starts the periods from its chamber pressures at theta = 0; the periodicity is verified all
         the same. Without it, the start is found by integrating the last quarter of a half-period from the
         quasi-steady port pressures (``solver.COLD_START_TAIL``).
+
+        ``engine`` is ``"compiled"`` (the right-hand side and the Radau IIA integrator in numba,
+        :mod:`.compiled`) or ``"scipy"`` (the same equations in Python through ``solve_ivp`` with
+        ``solver.INTEGRATOR``): the same method, the same solution to the tolerance.
 
         A point where the motor brakes (the shaft absorbs power: at high speed the ports cannot feed the
         chambers) is solved and returned with ``regime == "brake"``, and ``warn`` raises a
@@ -420,6 +459,9 @@ class MotorModel:
             if not ok:
                 raise ValueError(f"{name} = {value!r} is outside the valid range (rtol and periodic_tol in (0, 0.1) "
                                  "and (0, 1); max_periods >= 1, panels >= 2 and points >= 3 integers)")
+        if engine not in ("compiled", "scipy"):
+            raise ValueError(f"engine = {engine!r} is not one of 'compiled' (numba: the right-hand side and scipy's "
+                             "Radau IIA compiled) and 'scipy' (the same equations in Python, solve_ivp)")
         if start is not None and not isinstance(start, Run):
             raise TypeError(f"start = {start!r} must be a previous Run or None")
         if self.si.A_max == 0 and self.si.c_r == 0:
@@ -434,11 +476,16 @@ class MotorModel:
         P_s = float(arg(supply_pressure, "supply_pressure", "P_s", low=P_e))
         op = self.operating_point_si(omega, P_s, P_e)
         t0 = time.perf_counter()
-        rhs, jac = self.system_si(op)
         y0 = None if start is None else start.start_state_si
-        sol, periods, change = solver.periodic(rhs, jac, self.period_si() / 2, op.dp,
-                                               lambda th: self._quasi_steady_si(op, th), rtol, periodic_tol,
-                                               max_periods, y0, upper=P_s + 10 * op.dp)
+        cold = lambda th: self._quasi_steady_si(op, th)  # noqa: E731
+        if engine == "compiled":
+            p, tabs = self.compiled_si(op)
+            sol, periods, change = solver.periodic_compiled(p, tabs, self.period_si() / 2, op.dp, cold, rtol,
+                                                            periodic_tol, max_periods, y0, upper=P_s + 10 * op.dp)
+        else:
+            rhs, jac = self.system_si(op)
+            sol, periods, change = solver.periodic(rhs, jac, self.period_si() / 2, op.dp, cold, rtol, periodic_tol,
+                                                   max_periods, y0, upper=P_s + 10 * op.dp)
         run = evaluate(self, op, sol, panels, points)
         run = replace(run, periods=periods, cycle_change=change, converged=True,
                       solve_seconds=time.perf_counter() - t0, start_state_si=tuple(sol.sol(np.array([0.0]))[:, 0]))

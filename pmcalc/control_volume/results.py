@@ -110,7 +110,7 @@ class Run:
         return float(rest / abs(self.hydraulic_power))
 
 
-def instantaneous_si(model, op, sol, th) -> dict:
+def instantaneous_si(model, op, sol, th, balances: bool = True) -> dict:
     """The instantaneous flows, powers and torque of one module at angles th (within one period), from a dense
     solution ``sol`` (``sol.sol(th)`` gives the two chamber pressures): the integrands of the means (SI)."""
     P_A, P_B = sol.sol(th)
@@ -137,8 +137,11 @@ def instantaneous_si(model, op, sol, th) -> dict:
     # Over a periodic cycle their means equal those of -H(P) dV/dt and -G(P) dV/dt (by parts; G = int dP/beta_e,
     # H = int P dP/beta_e): computed from the pressures and volumes alone, so that the balances check the
     # solution, not only the algebra. The direct form, from the flows, is kept beside them for the check.
-    G_A, H_A = op.fluid.integrals(P_A)
-    G_B, H_B = op.fluid.integrals(P_B)
+    if balances:
+        G_A, H_A = op.fluid.integrals(P_A)
+        G_B, H_B = op.fluid.integrals(P_B)
+    else:  # the arrays for the figures need no balances
+        G_A = H_A = G_B = H_B = np.zeros_like(P_A)
     compression = -(H_A * dV_A + H_B * dV_B) * omega
     compressibility = -(G_A * dV_A + G_B * dV_B) * omega
     net_A, net_B = q_sA + q_eA - q_ab - q_gA, q_sB + q_eB + q_ab - q_gB
@@ -185,7 +188,7 @@ def evaluate(model, op, sol, panels: int, points: int | None = None) -> Run:
     omega, m = op.omega, model.modules
     grid = np.linspace(0.0, 2 * math.pi, 3601 if points is None else points)
     phases = np.arange(m) * (period / 2) / m
-    per_module = [instantaneous_si(model, op, sol, np.mod(grid - p, period)) for p in phases]
+    per_module = [instantaneous_si(model, op, sol, np.mod(grid - p, period), balances=False) for p in phases]
     torque = sum(t["torque"] for t in per_module)
     flow = sum(t["supply_flow"] for t in per_module)
     pressures = np.concatenate([np.vstack([t["P_A"], t["P_B"]]) for t in per_module])

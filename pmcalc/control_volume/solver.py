@@ -107,3 +107,34 @@ def periodic(rhs, jac, beta: float, dp: float, cold_start, rtol: float, periodic
     raise SolverError(f"no periodic steady state after {max_periods} periods: the chamber pressures still "
                       f"changed by {sigfig(change, 3)} of the differential pressure over the last half "
                       f"(tolerance {periodic_tol}); check port_area, valve timing and rtol")
+
+
+def periodic_compiled(p, tabs, beta: float, dp: float, cold_start, rtol: float, periodic_tol: float,
+                      max_periods: int, y0=None, upper: float = math.inf, max_steps: int = 20000):
+    """:func:`periodic` with the compiled right-hand side and integrator (:mod:`.compiled`): the same search,
+    the same method, without Python in the inner loop."""
+    from .compiled import Dense, integrate
+
+    atol = 1e-9 * dp
+    if y0 is not None:
+        y = np.clip(np.asarray(y0, dtype=float), 1.0, upper)
+    else:
+        th0 = (1 - COLD_START_TAIL) * beta
+        ok, n, ts, ys, _, _ = integrate(th0, beta, np.asarray(cold_start(th0), dtype=float), rtol, atol, p, tabs,
+                                        max_steps)
+        y = ys[n, ::-1].copy() if ok else np.asarray(cold_start(0.0), dtype=float)
+    change = math.inf
+    for k in range(1, 2 * max_periods + 1):
+        ok, n, ts, ys, Qs, _ = integrate(0.0, beta, y, rtol, atol, p, tabs, max_steps)
+        if not ok:
+            raise SolverError(f"the chamber pressures could not be integrated (the step size fell below its "
+                              f"limit or {max_steps} steps did not reach the half-period); check port_area, "
+                              "dead_volume and the pressures")
+        end = ys[n, ::-1].copy()
+        change = float(np.max(np.abs(end - y)) / dp)
+        y = end
+        if change < periodic_tol:
+            return FullPeriod(Dense(ts[:n + 1].copy(), ys[:n + 1].copy(), Qs[:n].copy()), beta), (k + 1) // 2, change
+    raise SolverError(f"no periodic steady state after {max_periods} periods: the chamber pressures still "
+                      f"changed by {sigfig(change, 3)} of the differential pressure over the last half "
+                      f"(tolerance {periodic_tol}); check port_area, valve timing and rtol")

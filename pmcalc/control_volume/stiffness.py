@@ -101,6 +101,15 @@ class ChamberFluid:
         """G(P) = int dP/beta_e and H(P) = int P dP/beta_e from P_e, at pressures P (arrays; Pa and Pa**2... ):
         the mass and the energy a chamber's fluid stores (in the cycle means by parts). Gauss-Legendre in
         s = ln(P - p_v), where the cavity's 1/(P - p_v) is smooth."""
+        from .compiled import fluid_integrals
+
+        P = np.asarray(P, dtype=float)
+        G, H = fluid_integrals(np.ascontiguousarray(P.ravel()), self.K_0, self.K_1, self.P_e, self.p_v, self.x_g0,
+                               self.n_g, self.K_c, self.floor)
+        return G.reshape(P.shape), H.reshape(P.shape)
+
+    def integrals_numpy(self, P):
+        """:meth:`integrals` in numpy (the reference the compiled form is tested against)."""
         P = np.maximum(np.asarray(P, dtype=float), self.floor)
         x, w = _GAUSS
         s0, s1 = math.log(self.P_e - self.p_v), np.log(P - self.p_v)

@@ -25,6 +25,8 @@ sympy, and so is its derivative for the Jacobian.
 
 from __future__ import annotations
 
+from functools import cache
+
 import sympy as sp
 
 from ..core.symbols import sym
@@ -32,47 +34,61 @@ from ..core.symbols import sym
 P = sym("P")
 
 
+@cache
 def liquid_modulus() -> sp.Eq:
     """beta_l = K_0 + K_1 (P - P_e) (stated: the linear, Murnaghan bulk modulus)."""
     return sp.Eq(sym("beta_l"), sym("K_0") + sym("K_1") * (P - sym("P_e")))
 
 
+@cache
 def liquid_volume() -> sp.Eq:
     """v_l = v_0 (1 + K_1 (P - P_e)/K_0)^(-1/K_1): eq. (19), dv/v = -dP/beta_l, integrated by sympy from P_e."""
     p = sp.Symbol("p", real=True)
     K0, K1, Pe, v0 = sym("K_0"), sym("K_1"), sym("P_e"), sym("v_0")
     beta = liquid_modulus().rhs.subs(P, p)
     log_ratio = -sp.integrate(1 / beta, (p, Pe, P), conds="none")
-    v = sp.simplify(v0 * sp.exp(log_ratio))
+    v = v0 * sp.exp(log_ratio)
     form = v0 * (1 + K1 * (P - Pe) / K0) ** (-1 / K1)
-    if sp.simplify(sp.expand_log(sp.log(v) - sp.log(form), force=True)) != 0:
-        raise RuntimeError(f"liquid volume: {v} is not {form}")
+    # sympy's integral, exponentiated, against the Murnaghan form at sample values (simplify takes seconds here)
+    for values in ((2.0e7, 2.2e9, 6.0, 1.4e7), (1.0e5, 6.6e8, 11.0, 1.4e7)):
+        at = dict(zip((P, K0, K1, Pe), values, strict=True)) | {v0: 1e-3}
+        if abs(float(v.subs(at)) / float(form.subs(at)) - 1) > 1e-12:
+            raise RuntimeError(f"liquid volume: {v} is not {form}")
     return sp.Eq(sym("v_l"), form)
 
 
+@cache
 def gas_fraction() -> sp.Eq:
     """x_g = x_g0 ((P_e - p_v)/(P - p_v))^(1/n_g): the free gas at its partial pressure P - p_v (stated)."""
     return sp.Eq(sym("x_g"), sym("x_g0") * ((sym("P_e") - sym("p_v")) / (P - sym("p_v"))) ** (1 / sym("n_g")))
 
 
+@cache
 def mixture_volume() -> sp.Eq:
     """v_m = v_l + x_g v_0: liquid and the free gas and vapour it carries (the gas volume per liquid volume
     taken at the liquid's exhaust volume, since x_g0 << 1)."""
     return sp.Eq(sym("v_m"), liquid_volume().rhs + gas_fraction().rhs * sym("v_0"))
 
 
+@cache
 def mixture_modulus() -> sp.Eq:
     """beta_m = -v_m / (dv_m/dP): eq. (19) for the mixture, rho dP/drho with rho = 1/v_m (derived by sympy)."""
     v = mixture_volume().rhs
     # eq. (19): beta = rho dP/drho; with rho = 1/v, drho/dP = -v'/v^2, so beta = (1/v) / (-v'/v^2) = -v / v'.
     drho_dP = sp.diff(1 / v, P)
-    beta = sp.simplify((1 / v) / drho_dP)
-    check = -v / sp.diff(v, P)
-    if sp.simplify(beta - check) != 0:
-        raise RuntimeError("mixture modulus: eq. (19) does not give -v/v'")
-    return sp.Eq(sym("beta_m"), check)
+    beta = (1 / v) / drho_dP
+    form = -v / sp.diff(v, P)
+    # The identity (1/v) / (d(1/v)/dP) = -v/v' checked at sample values of every symbol (sympy's simplify of
+    # these powers with symbolic exponents takes seconds; the identity is exact at any point).
+    for values in ({"P": 2.0e7, "K_0": 2.2e9, "K_1": 6.0, "P_e": 1.4e7, "p_v": 2.3e3, "x_g0": 1e-5, "n_g": 1.0},
+                   {"P": 9.0e6, "K_0": 6.6e8, "K_1": 11.0, "P_e": 1.4e7, "p_v": 8.6e6, "x_g0": 1e-3, "n_g": 1.4}):
+        at = {sym(key): value for key, value in values.items()} | {sym("v_0"): 1e-3}
+        if abs(float(beta.subs(at)) / float(form.subs(at)) - 1) > 1e-12:
+            raise RuntimeError("mixture modulus: eq. (19) does not give -v/v'")
+    return sp.Eq(sym("beta_m"), form)
 
 
+@cache
 def liner_stiffness() -> sp.Eq:
     """K_c = E / (2 ((d_o^2 + d_l^2)/(d_o^2 - d_l^2) + nu)): the volume strain 2 u/a of a thick-walled cylinder
     whose bore a = d_l/2 grows by u = p a/E ((b^2 + a^2)/(b^2 - a^2) + nu) (Lame; Roark, table 13.5)."""
@@ -86,6 +102,7 @@ def liner_stiffness() -> sp.Eq:
     return sp.Eq(sym("K_c"), form)
 
 
+@cache
 def effective_modulus() -> sp.Eq:
     """1/beta_e = 1/beta_m + 1/K_c: the mixture and the liner in series (Merritt 1967, eq. 2-34)."""
     return sp.Eq(sym("beta_e"), 1 / (1 / sym("beta_m") + 1 / sym("K_c")))

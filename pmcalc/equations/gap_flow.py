@@ -25,6 +25,8 @@ flow; exact in the laminar regime).
 
 from __future__ import annotations
 
+from functools import cache
+
 import sympy as sp
 
 from ..core.symbols import sym
@@ -41,18 +43,21 @@ def _gap_symbols():
                                   "W_g", "e_g", "X_g"))
 
 
+@cache
 def energy_balance() -> sp.Eq:
     """dp = (K_g + f_D L_l / D_h) rho u_g^2 / 2: the gap's pressure difference spent on its losses (stated)."""
     dp, rho, u, mu, Dh, L, K, f, *_ = _gap_symbols()
     return sp.Eq(dp, (K + f * L / Dh) * rho * u**2 / 2)
 
 
+@cache
 def reynolds() -> sp.Eq:
     """Re = rho u_g D_h / mu_f (stated)."""
     dp, rho, u, mu, Dh, *_ = _gap_symbols()
     return sp.Eq(sym("Re_g"), rho * u * Dh / mu)
 
 
+@cache
 def laminar_product() -> sp.Expr:
     """(f_D Re)_lam = 96 / (1 + 3/2 eps^2): plane Poiseuille flow, with the eccentric annulus' flow factor."""
     return 96 / (1 + sp.Rational(3, 2) * sym("e_g") ** 2)
@@ -65,12 +70,14 @@ def churchill(re: sp.Expr) -> sp.Expr:
     return 8 * ((8 / re) ** 12 + 1 / (a + b) ** sp.Rational(3, 2)) ** sp.Rational(1, 12)
 
 
+@cache
 def friction_factor() -> sp.Eq:
     """f_D = Churchill(Re*), Re* = 64 Re / (f_D Re)_lam: laminar-equivalent Reynolds number (Jones 1976)."""
     re = sym("Re_g")
     return sp.Eq(sym("f_D"), churchill(64 * re / laminar_product()))
 
 
+@cache
 def dimensionless() -> sp.Eq:
     """X_g = Re^2 (K_g + f_D L_l / D_h), X_g = 2 rho D_h^2 dp / mu^2: derived by sympy from the energy balance
     with u_g from the Reynolds number."""
@@ -87,6 +94,7 @@ def dimensionless() -> sp.Eq:
     return sp.Eq(sym("X_g"), form)
 
 
+@cache
 def flow_from_reynolds() -> sp.Eq:
     """Q_l = W_g mu_f Re / (2 rho): the gap's volume flow W_g c_r u_g with D_h = 2 c_r (derived)."""
     dp, rho, u, mu, Dh, L, K, f, Re, c, W, *_ = _gap_symbols()
@@ -94,6 +102,7 @@ def flow_from_reynolds() -> sp.Eq:
     return sp.Eq(sym("Q_l"), sp.simplify(W * c * u_of_re))
 
 
+@cache
 def laminar_limit() -> sp.Eq:
     """The laminar limit of the gap law (no entrance loss, f_D = (f_D Re)_lam / Re), derived by sympy:
     Q_l = W_g c_r^3 dp (1 + 3/2 eps^2) / (12 mu_f L_l)."""
@@ -104,6 +113,7 @@ def laminar_limit() -> sp.Eq:
     return sp.Eq(sym("Q_l"), sp.simplify(q))
 
 
+@cache
 def laminar_limit_is_annular_leakage() -> bool:
     """The concentric laminar limit equals eq. :func:`cv.annular_leakage` with W_g = pi d (checked by sympy)."""
     d = sp.Symbol("d", positive=True)
@@ -111,6 +121,7 @@ def laminar_limit_is_annular_leakage() -> bool:
     return sp.simplify(lam - cv.annular_leakage().rhs) == 0
 
 
+@cache
 def couette_flow() -> sp.Eq:
     """Q_c = W_g c_r U_w / 2: the flow a wall moving at U_w drags through a gap (plane Couette flow, stated)."""
     return sp.Eq(sym("Q_c"), sym("W_g") * sym("c_r") * sym("U_w") / 2)

@@ -1,0 +1,94 @@
+"""The compiled path: the generated kernels are sympy's equations, the compiled right-hand side is the Python
+one, and the compiled Radau IIA is scipy's method."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from scipy.integrate import Radau, solve_ivp
+
+from pmcalc import Q_
+from pmcalc.control_volume import MotorModel, compiled
+from pmcalc.control_volume.codegen import kernel_source
+
+N, PS, PE = Q_(200, "rpm"), Q_(2600, "psi"), Q_(2000, "psi")
+MODELS = {"design": {}, "hot": {"temperature": Q_(300, "degC")}, "cycloidal, underlap": {
+    "law": "cycloidal", "valve_overlap": Q_(-15, "deg")}, "laminar, eccentric": {"gap_law": "laminar",
+                                                                                 "eccentricity": 0.5},
+          "polynomial, no clearance": {"law": "polynomial345", "clearance": Q_(0, "in")}}
+
+
+def test_the_kernels_are_what_sympy_prints_now():
+    path = Path(compiled.__file__).with_name("_kernels.py")
+    assert path.read_text() == kernel_source(), "regenerate with tools/generate_kernels.py"
+
+
+@pytest.mark.parametrize("name", MODELS)
+def test_the_compiled_rhs_and_jacobian_are_the_python_ones(name):
+    m = MotorModel.from_data(**MODELS[name])
+    op = m.operating_point_si(N.to("rad/s").m, PS.to("Pa").m, PE.to("Pa").m)
+    p, tabs = m.compiled_si(op)
+    rhs, jac = m.system_si(op)
+    f, J = np.empty(2), np.empty((2, 2))
+    rng = np.random.default_rng(3)
+    for _ in range(300):
+        th = rng.uniform(-1.0, 7.0)
+        P = rng.uniform(1e3, 2.5e7, 2)
+        compiled.rhs_jac(th, P[0], P[1], p, tabs, f, J, True)
+        assert f == pytest.approx(np.array(rhs(th, P)), rel=1e-12, abs=1e-300)
+        assert J == pytest.approx(np.array(jac(th, P)), rel=1e-12, abs=1e-12 * np.abs(J).max())
+
+
+@pytest.mark.parametrize("name", MODELS)
+def test_the_compiled_solve_is_the_scipy_solve(name):
+    m = MotorModel.from_data(**MODELS[name])
+    a = m.simulate(N, PS, PE, rtol=1e-7, periodic_tol=1e-8)
+    b = m.simulate(N, PS, PE, rtol=1e-7, periodic_tol=1e-8, engine="scipy")
+    assert a.mean_torque.m == pytest.approx(b.mean_torque.m, rel=1e-6)
+    assert a.mean_supply_flow.m == pytest.approx(b.mean_supply_flow.m, rel=1e-6)
+    assert np.asarray(a.start_state_si) == pytest.approx(np.asarray(b.start_state_si), rel=1e-6)
+
+
+def test_the_compiled_radau_takes_scipys_steps():
+    # The design's half-period from the same start: the same accepted steps as scipy's Radau (a port of the
+    # method, not another one) until rounding differences (1e-10 after 40 steps: the 2 x 2 inverse against
+    # scipy's LU) move a step-size decision; the same number of steps within 5 %, the same end state.
+    m = MotorModel.from_data()
+    op = m.operating_point_si(N.to("rad/s").m, PS.to("Pa").m, PE.to("Pa").m)
+    p, tabs = m.compiled_si(op)
+    rhs, jac = m.system_si(op)
+    beta, y0, atol = m.period_si() / 2, np.array([PS.to("Pa").m, PE.to("Pa").m]), 1e-9 * op.dp
+    ok, n, ts, ys, _, _ = compiled.integrate(0.0, beta, y0, 1e-6, atol, p, tabs, 20000)
+    ref = solve_ivp(rhs, (0.0, beta), y0, method=Radau, jac=jac, rtol=1e-6, atol=atol)
+    assert ok and abs(n - (len(ref.t) - 1)) <= 0.05 * len(ref.t)
+    assert ts[:40] == pytest.approx(ref.t[:40], rel=1e-8, abs=1e-12)
+    assert ys[n] == pytest.approx(ref.y[:, -1], rel=2e-6)
+
+
+def test_the_dense_output_interpolates_the_steps():
+    m = MotorModel.from_data()
+    op = m.operating_point_si(N.to("rad/s").m, PS.to("Pa").m, PE.to("Pa").m)
+    p, tabs = m.compiled_si(op)
+    beta, y0 = m.period_si() / 2, np.array([PS.to("Pa").m, PE.to("Pa").m])
+    ok, n, ts, ys, Qs, _ = compiled.integrate(0.0, beta, y0, 1e-8, 1e-9 * op.dp, p, tabs, 20000)
+    dense = compiled.Dense(ts[:n + 1], ys[:n + 1], Qs[:n])
+    assert dense(ts[:n + 1]) == pytest.approx(ys[:n + 1].T, rel=1e-12)  # each step's ends
+    rhs, jac = m.system_si(op)
+    th = np.linspace(0.0, beta, 37)
+    ref = solve_ivp(rhs, (0.0, beta), y0, method=Radau, jac=jac, rtol=1e-10, atol=1e-3, dense_output=True)
+    assert dense(th) == pytest.approx(ref.sol(th), rel=1e-6)
+
+
+def test_the_fluid_integrals_compiled_and_in_numpy_agree():
+    m = MotorModel.from_data(temperature=Q_(300, "degC"))
+    op = m.operating_point_si(N.to("rad/s").m, PS.to("Pa").m, PE.to("Pa").m)
+    P = np.concatenate([np.geomspace(op.fluid.p_v * 1.0001, 3e7, 50), [op.P_e]])
+    G, H = op.fluid.integrals(P)
+    G2, H2 = op.fluid.integrals_numpy(P)
+    assert G == pytest.approx(G2, rel=1e-12, abs=1e-18) and H == pytest.approx(H2, rel=1e-12, abs=1e-12)
+    assert G[-1] == 0 and H[-1] == 0
+
+
+def test_bad_engine_is_refused():
+    with pytest.raises(ValueError, match="engine = 'fast' is not one of"):
+        MotorModel.from_data().simulate(N, PS, PE, engine="fast")
