@@ -1,17 +1,14 @@
-"""Benchmark of the control-volume solver against a plain scipy baseline in the same process.
+"""Benchmark of the control-volume solver against plain scipy baselines in the same process.
 
-    .venv/bin/python benchmarks/bench_control_volume.py [--map] [--no-baseline]
+    .venv/bin/python benchmarks/bench_control_volume.py [--map] [--rk45]
 
-The periodic steady state of the three-module motor at 200 rpm and 600 psi: pmcalc's solve
-(one module, Radau with the exact sympy Jacobian and scalar right-hand sides, rtol 1e-6, the
-modules phase-shifted copies) against the baseline: the same equations for all six chambers
-integrated by ``scipy.integrate.solve_ivp`` with its default settings (RK45, rtol 1e-3) and
-no Jacobian, over as many periods, its mean torque by the same quadrature. Prints both times,
-their ratio and both mean torques (``--no-baseline`` skips it: it takes several minutes). Also
-pmcalc's integrator (:class:`pmcalc.control_volume.SmallRadau`) against scipy's ``Radau`` on the
-same solve, and the explorer's re-solve (``benchmarks/bench_explorers.py`` has its redraw). With
-``--map``: a 20 x 20 operating map (100-400 rpm, 200-900 psi) on a new 2-process pool at the map's
-default tolerance, timed, and its means against the same map at rtol 1e-7.
+The periodic steady state of the three-module motor at 200 rpm and 600 psi, rtol 1e-6, each result's mean
+torque against a solve at rtol 1e-9 (equal accuracy: all within 0.1 %): pmcalc's compiled solve (one module,
+the half-period symmetry, the exact Jacobian, Radau IIA in numba) against (1) a naive LSODA script of the same
+equations (all six chambers, no symmetry, no Jacobian: as a user would write it), (2) scipy's ``Radau`` on the
+same equations through ``engine="scipy"``, (3) ``SmallRadau`` there; and the explorer's re-solve. ``--rk45``
+adds solve_ivp's explicit default as a footnote; ``--map`` a 20 x 20 operating map (100-400 rpm, 200-900 psi)
+on a new 2-process pool at the map's default tolerance, timed, and its means against the same map at rtol 1e-7.
 """
 
 from __future__ import annotations
@@ -37,18 +34,10 @@ from pmcalc.control_volume import solver  # noqa: E402
 N, PS, PE = Q_(200, "rpm"), Q_(2600, "psi"), Q_(2000, "psi")
 
 
-def baseline(model: cvm.MotorModel, periods: int):
-    """All chambers of all modules as one system, scipy's defaults, no Jacobian; the mean torque by quadrature."""
-    op = model.operating_point_si(N.to("rad/s").m, PS.to("Pa").m, PE.to("Pa").m)
+def _mean_torque(model, op, dense, periods):
+    """The mean torque of the last of ``periods`` integrated periods of all modules, by the same quadrature."""
     period = model.period_si()
     phases = np.arange(model.modules) * (period / 2) / model.modules
-
-    def rhs(th, P):
-        return np.concatenate([model.rhs_si(th - p, P[2 * k:2 * k + 2], op) for k, p in enumerate(phases)])
-
-    y0 = np.tile([op.P_s, op.P_e], model.modules)
-    # Integrate one period beyond the one averaged, so that every module's phase-shifted period lies inside.
-    sol = solve_ivp(rhs, (0.0, (periods + 1) * period), y0, dense_output=True)
     x, w = np.polynomial.legendre.leggauss(8)
     edges = np.linspace((periods - 1) * period, periods * period, 241)
     th = np.concatenate([0.5 * (b - a) * x + 0.5 * (a + b) for a, b in zip(edges[:-1], edges[1:], strict=True)])
@@ -58,38 +47,66 @@ def baseline(model: cvm.MotorModel, periods: int):
         class One:  # the module's chambers as a dense solution in its own angle
             @staticmethod
             def sol(t, k=k, p=p):
-                return sol.sol(np.asarray(t) + p)[2 * k:2 * k + 2]
-        terms = cvm.instantaneous_si(model, op, One, np.mod(th - p, period))  # the same integrand
+                return dense(np.asarray(t) + p)[2 * k:2 * k + 2]
+        terms = cvm.instantaneous_si(model, op, One, np.mod(th - p, period), balances=False)
         total += float(np.sum(wts * terms["torque"]))
-    return total, sol.nfev
+    return total
 
 
-def main(run_map: bool = False, run_baseline: bool = True):
+def naive(model: cvm.MotorModel, method: str = "LSODA", periods: int = 3, rtol: float = 1e-6):
+    """What a user would write: all six chambers of the three modules as one system, solve_ivp with ``method``
+    and no Jacobian from the supply and exhaust pressures over ``periods`` periods, the mean torque of the last
+    by the same quadrature (the same equations: the model's own Python right-hand side)."""
+    op = model.operating_point_si(N.to("rad/s").m, PS.to("Pa").m, PE.to("Pa").m)
+    rhs_one, _ = model.system_si(op)
+    period = model.period_si()
+    phases = np.arange(model.modules) * (period / 2) / model.modules
+
+    def rhs(th, P):
+        out = []
+        for k, p in enumerate(phases):
+            out += rhs_one(th - p, P[2 * k:2 * k + 2])
+        return out
+
+    y0 = np.tile([op.P_s, op.P_e], model.modules)
+    # Integrate one period beyond the one averaged, so that every module's phase-shifted period lies inside.
+    kw = {} if method == "RK45" else {"rtol": rtol, "atol": 1e-9 * op.dp}
+    sol = solve_ivp(rhs, (0.0, (periods + 1) * period), y0, method=method, dense_output=True, **kw)
+    return _mean_torque(model, op, sol.sol, periods), sol.nfev
+
+
+def main(run_map: bool = False, run_rk45: bool = False):
     model = cvm.MotorModel.from_data()
+    reference = model.simulate(N, PS, PE, rtol=1e-9, periodic_tol=1e-9).mean_torque.to("N*m").m
     run = model.simulate(N, PS, PE, rtol=1e-6)
-    t_ours = median_time(lambda: model.simulate(N, PS, PE, rtol=1e-6), repeat=5, number=1)
+    t_ours = median_time(lambda: model.simulate(N, PS, PE, rtol=1e-6), repeat=9, number=3)
     ours = run.mean_torque.to("N*m").m
-    print(f"periodic steady state, 3 modules, 200 rpm, 600 psi (pmcalc: {run.periods} period verified)")
-    print(f"  pmcalc (Radau, exact Jacobian, rtol 1e-6): {t_ours:.3f} s, mean torque "
-          f"{Q_(ours, 'N*m').to('ft*lbf').m:.3f} ft*lbf")
-    if run_baseline:
-        t0 = time.perf_counter()
-        base_torque, nfev = baseline(model, periods=2)  # the first period settles the start-up transient
-        t_base = time.perf_counter() - t0
-        print(f"  baseline (solve_ivp defaults, 6 chambers, no Jacobian, {nfev} evaluations): {t_base:.3f} s, mean "
-              f"torque {Q_(base_torque, 'N*m').to('ft*lbf').m:.3f} ft*lbf")
-        print(f"  ratio baseline / pmcalc: {t_base / t_ours:.1f}; mean torques differ by "
-              f"{100 * abs(base_torque - ours) / ours:.3f} %")
 
-    # The same solve with scipy's Radau: what the 2 x 2 linear algebra of SmallRadau saves.
-    solver.INTEGRATOR = Radau
-    try:
-        t_scipy = median_time(lambda: model.simulate(N, PS, PE, rtol=1e-6), repeat=5, number=1)
-        other = model.simulate(N, PS, PE, rtol=1e-6).mean_torque.to("N*m").m
-    finally:
-        solver.INTEGRATOR = cvm.SmallRadau
-    print(f"  the same solve with scipy's Radau: {t_scipy:.3f} s; ratio {t_scipy / t_ours:.2f}; mean torques "
-          f"differ by {abs(other - ours) / ours:.1e}")
+    def line(name, t, torque):
+        return (f"  {name}: {t * 1e3:8.1f} ms, mean torque {Q_(torque, 'N*m').to('ft*lbf').m:.3f} ft*lbf "
+                f"({abs(torque / reference - 1) * 100:.4f} % from rtol 1e-9); ratio to pmcalc {t / t_ours:6.1f}")
+
+    print(f"periodic steady state, 3 modules, 200 rpm, 600 psi, rtol 1e-6 (pmcalc: {run.periods} period verified)")
+    print(line("pmcalc (compiled Radau IIA, one module, symmetry, exact Jacobian)", t_ours, ours))
+    t0 = time.perf_counter()
+    base_torque, nfev = naive(model, "LSODA")
+    print(line(f"naive LSODA script (6 chambers, no symmetry, no Jacobian, {nfev} evaluations)",
+               time.perf_counter() - t0, base_torque))
+    # The same solve, the same equations in Python, through scipy's Radau and through SmallRadau.
+    for name, integrator in (("scipy's Radau on the same equations", Radau), ("SmallRadau on the same equations",
+                                                                                 cvm.SmallRadau)):
+        solver.INTEGRATOR = integrator
+        try:
+            t = median_time(lambda: model.simulate(N, PS, PE, rtol=1e-6, engine="scipy"), repeat=5, number=1)
+            torque = model.simulate(N, PS, PE, rtol=1e-6, engine="scipy").mean_torque.to("N*m").m
+        finally:
+            solver.INTEGRATOR = cvm.SmallRadau
+        print(line(name, t, torque))
+    if run_rk45:  # the explicit default, for the record: no user would pick it for a stiff problem
+        t0 = time.perf_counter()
+        base_torque, nfev = naive(model, "RK45", periods=2)
+        print(line(f"footnote: solve_ivp defaults (RK45, rtol 1e-3, {nfev} evaluations)", time.perf_counter() - t0,
+                   base_torque))
 
     from pmcalc.report.explorers.control_volume import ControlVolumeExplorer
 
@@ -112,4 +129,4 @@ def main(run_map: bool = False, run_baseline: bool = True):
 
 
 if __name__ == "__main__":
-    main("--map" in sys.argv, "--no-baseline" not in sys.argv)
+    main("--map" in sys.argv, "--rk45" in sys.argv)

@@ -6,7 +6,6 @@ import math
 from numba import njit
 
 
-
 @njit(cache=True)
 def rise_z_harmonic(S, m, theta):
     """z on the rise of the harmonic law (m)."""

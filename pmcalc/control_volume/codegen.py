@@ -26,7 +26,6 @@ pmcalc.control_volume.codegen (run tools/generate_kernels.py); do not edit by ha
 import math
 
 from numba import njit
-
 '''
 
 
@@ -38,7 +37,7 @@ class _Printer(PythonCodePrinter):
 def _function(name: str, args: list[sp.Symbol], expr: sp.Expr, doc: str) -> str:
     printer = _Printer({"fully_qualified_modules": True})
     reps, (body,) = sp.cse(expr, symbols=sp.numbered_symbols("x_"))
-    lines = [f"@njit(cache=True)", f"def {name}({', '.join(a.name for a in args)}):", f'    """{doc}"""']
+    lines = ["@njit(cache=True)", f"def {name}({', '.join(a.name for a in args)}):", f'    """{doc}"""']
     lines += [f"    {s.name} = {printer.doprint(v)}" for s, v in reps]
     lines.append(f"    return {printer.doprint(body)}")
     return "\n".join(lines) + "\n"

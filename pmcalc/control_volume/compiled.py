@@ -401,12 +401,14 @@ class Dense:
 
 
 _GX, _GW = np.polynomial.legendre.leggauss(24)
+_GX8, _GW8 = np.polynomial.legendre.leggauss(8)
 
 
 @njit(cache=True)
 def fluid_integrals(P, K0, K1, P_e, p_v, x_g0, n_g, K_c, floor):
     """G(P) = int dP/beta_e and H(P) = int P dP/beta_e from P_e at each pressure of ``P`` (Gauss-Legendre in
-    s = ln(P - p_v), 24 points): the compiled form of :meth:`.stiffness.ChamberFluid.integrals`."""
+    s = ln(P - p_v); 24 points, 8 where the span in s is under 0.5, where the integrand is nearly linear):
+    the compiled form of :meth:`.stiffness.ChamberFluid.integrals`."""
     G = np.empty(P.shape[0])
     H = np.empty(P.shape[0])
     s0 = math.log(P_e - p_v)
@@ -415,10 +417,11 @@ def fluid_integrals(P, K0, K1, P_e, p_v, x_g0, n_g, K_c, floor):
         half, mid = 0.5 * (s1 - s0), 0.5 * (s1 + s0)
         g = 0.0
         h = 0.0
-        for i in range(_GX.shape[0]):
-            x = math.exp(mid + half * _GX[i])
+        gx, gw = (_GX8, _GW8) if abs(s1 - s0) < 0.5 else (_GX, _GW)
+        for i in range(gx.shape[0]):
+            x = math.exp(mid + half * gx[i])
             q = p_v + x
-            w = _GW[i] * x / k.beta_e(max(q, floor), K0, K1, P_e, p_v, x_g0, n_g, K_c)
+            w = gw[i] * x / k.beta_e(max(q, floor), K0, K1, P_e, p_v, x_g0, n_g, K_c)
             g += w
             h += w * q
         G[j] = half * g

@@ -169,18 +169,18 @@ def evaluate(model, op, sol, panels: int, points: int | None = None) -> Run:
     steps = getattr(sol, "steps", None)
     if steps is not None:
         edges = np.unique(np.concatenate([edges, steps]))
-    nodes, weights = [], []
     x, wq = GAUSS
-    for a, b in zip(edges[:-1], edges[1:], strict=True):
-        if b - a < 1e-12 * period:
-            continue
-        n = max(1 if steps is not None else 2, int(math.ceil(panels * (b - a) / period)))
-        cuts = np.linspace(a, b, n + 1)
-        for lo, hi in zip(cuts[:-1], cuts[1:], strict=True):
-            nodes.append(0.5 * (hi - lo) * x + 0.5 * (hi + lo))
-            weights.append(0.5 * (hi - lo) * wq)
-    th = np.concatenate(nodes)
-    wts = np.concatenate(weights) / period  # a mean over the period
+    # Each interval between breakpoints cut into panels of at most period/panels, Gauss-Legendre on each.
+    a, b = edges[:-1], edges[1:]
+    keep = b - a >= 1e-12 * period
+    a, b = a[keep], b[keep]
+    counts = np.maximum(1 if steps is not None else 2, np.ceil(panels * (b - a) / period).astype(int))
+    owner = np.repeat(np.arange(a.size), counts)
+    index = np.arange(owner.size) - np.repeat(np.cumsum(counts) - counts, counts)
+    width = ((b - a) / counts)[owner]
+    lo = a[owner] + index * width
+    th = (lo[:, None] + 0.5 * width[:, None] * (x + 1)).ravel()
+    wts = (0.5 * width[:, None] * wq).ravel() / period  # a mean over the period
     terms = instantaneous_si(model, op, sol, th)
     mean = {k: float(np.sum(wts * terms[k])) for k in (
         "torque", "supply_flow", "hydraulic", "throttling", "leakage", "friction", "compression",
@@ -188,7 +188,18 @@ def evaluate(model, op, sol, panels: int, points: int | None = None) -> Run:
     omega, m = op.omega, model.modules
     grid = np.linspace(0.0, 2 * math.pi, 3601 if points is None else points)
     phases = np.arange(m) * (period / 2) / m
-    per_module = [instantaneous_si(model, op, sol, np.mod(grid - p, period), balances=False) for p in phases]
+    # The modules are phase-shifted copies: where the shifts and the period fall on the grid, one module's
+    # values over a period, re-indexed, give every module's (else each module is evaluated on its own).
+    step = grid[1] - grid[0]
+    shifts, cells = phases / step, period / step
+    if np.allclose(shifts, np.round(shifts), atol=1e-9) and abs(cells - round(cells)) < 1e-9:
+        cells = int(round(cells))
+        one = instantaneous_si(model, op, sol, np.arange(cells) * step, balances=False)
+        j = np.arange(grid.size)
+        per_module = [{key: (value[..., (j - int(round(s))) % cells] if np.ndim(value) else value)
+                       for key, value in one.items()} for s in shifts]
+    else:
+        per_module = [instantaneous_si(model, op, sol, np.mod(grid - p, period), balances=False) for p in phases]
     torque = sum(t["torque"] for t in per_module)
     flow = sum(t["supply_flow"] for t in per_module)
     pressures = np.concatenate([np.vstack([t["P_A"], t["P_B"]]) for t in per_module])

@@ -111,8 +111,8 @@ class ChamberFluid:
     def integrals_numpy(self, P):
         """:meth:`integrals` in numpy (the reference the compiled form is tested against)."""
         P = np.maximum(np.asarray(P, dtype=float), self.floor)
-        x, w = _GAUSS
         s0, s1 = math.log(self.P_e - self.p_v), np.log(P - self.p_v)
+        x, w = _GAUSS
         half = 0.5 * (s1 - s0)[..., None]
         s = 0.5 * (s1 + s0)[..., None] + half * x
         p = self.p_v + np.exp(s)
