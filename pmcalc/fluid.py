@@ -1,6 +1,6 @@
 """Water as the drilling fluid: density, bulk moduli, viscosity, vapour pressure, speed of sound.
 
-The properties come from the IAPWS formulations through the ``iapws`` package:
+The properties come from the IAPWS formulations as CoolProp implements them:
 IAPWS-95 (Wagner and Pruss 2002) for the equation of state (density, speed of
 sound, compressibility, the saturation line) and IAPWS 2008 (Huber et al. 2009)
 for the viscosity. At geothermal temperatures water softens and thins strongly,
@@ -17,28 +17,32 @@ compression, is smaller by the factor c_p/c_v; the gap grows with temperature (a
 Validity as used here: liquid water from 0 degC to 370 degC (3.8 K below the
 critical point, 373.946 degC), at an absolute pressure above the vapour pressure
 (below it the water flashes to steam, which these functions refuse) and at most
-100 MPa (the range of the IAPWS-97 starting values of the density solve and a
-conservative bound for IAPWS 2008). Between 0 degC and the triple point
-(0.01 degC) the vapour pressure is IAPWS-97's, which iapws defines down to
-273.15 K; it agrees with IAPWS-95 to 4e-6 at the triple point.
+100 MPa (a conservative bound for IAPWS 2008). Between 0 degC and the triple point
+(0.01 degC) the vapour pressure is IAPWS-97's (its saturation-pressure equation,
+eq. 30 of Wagner et al. 2000, evaluated here); it agrees with IAPWS-95 to 4e-6 at
+the triple point.
 
 The SI core is :func:`water_si` and :func:`vapour_pressure_si` (K, Pa in; SI
 floats out; both cached); :func:`water` and :func:`vapour_pressure` take and
 return quantities, and broadcast over arrays point by point.
 
+Until pmcalc 0.1 the same formulations came from the ``iapws`` package (GPL-3.0);
+CoolProp (MIT) gives the same numbers to within 1e-10 (``tests/test_fluid.py``
+keeps reference values computed with iapws 1.5.5) in about a hundredth of the time.
+
 References: Wagner and Pruss (2002); IAPWS R6-95(2018); Huber et al. (2009),
-IAPWS R12-08; Wagner et al. (2000), IAPWS-IF97; the ``iapws`` package 1.5.5
-(J. J. Gomez Romera).
+IAPWS R12-08; Wagner et al. (2000), IAPWS-IF97; Bell et al. (2014), CoolProp.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import astuple, dataclass
 from functools import lru_cache
 
-import iapws
 import numpy as np
 import pint
+from CoolProp import CoolProp as _cp
 
 from .core.quantities import arg, result
 from .core.symbols import info
@@ -54,7 +58,7 @@ T_MAX = 643.15
 P_MAX = 100e6
 """Highest absolute pressure accepted (Pa): 100 MPa."""
 
-_T_TRIPLE = iapws.IAPWS95.Tt  # 273.16 K; IAPWS-95's saturation line in iapws starts here
+_T_TRIPLE = 273.16  # K; IAPWS-95's saturation line (and CoolProp's water) starts at the triple point
 _RHO_HIGH = 1250.0  # kg/m3: denser than the liquid at P_MAX anywhere in [T_MIN, T_MAX]
 _WHY_T = "the liquid below the critical point, 373.946 degC"
 _WHY_P = "absolute; the IAPWS formulations as used here are taken to 100 MPa"
@@ -115,15 +119,37 @@ def _check_temperature_si(T) -> float:
     return T
 
 
+def _state():
+    """A CoolProp IAPWS-95 state of water (one per call: an AbstractState is not thread-safe)."""
+    return _cp.AbstractState("HEOS", "Water")
+
+
+# IAPWS-IF97 (Wagner et al. 2000), region 4: the coefficients n1..n10 of the saturation-pressure equation.
+_IF97_N = (0.11670521452767e4, -0.72421316703206e6, -0.17073846940092e2, 0.12020824702470e5,
+           -0.32325550322333e7, 0.14915108613530e2, -0.48232657361591e4, 0.40511340542057e6,
+           -0.23855557567849, 0.65017534844798e3)
+
+
+def _if97_saturation_pressure(T: float) -> float:
+    """IAPWS-IF97's saturation pressure (Pa) at T (K), its eq. 30: used only below the triple point."""
+    n = _IF97_N
+    theta = T + n[8] / (T - n[9])
+    a = theta * theta + n[0] * theta + n[1]
+    b = n[2] * theta * theta + n[3] * theta + n[4]
+    c = n[5] * theta * theta + n[6] * theta + n[7]
+    return (2 * c / (-b + math.sqrt(b * b - 4 * a * c))) ** 4 * 1e6
+
+
 @lru_cache(maxsize=4096)
 def _saturation(T: float):
     """(vapour pressure Pa, saturated liquid density kg/m3, its dp/drho at constant T in Pa m3/kg)."""
-    sat = iapws.IAPWS95(T=max(T, _T_TRIPLE), x=0)  # the Maxwell criterion solved on IAPWS-95
-    p_sat = sat.P * 1e6
+    sat = _state()
+    sat.update(_cp.QT_INPUTS, 0.0, max(T, _T_TRIPLE))  # the Maxwell criterion solved on IAPWS-95
+    p_sat = sat.p()
     if T < _T_TRIPLE:
-        # 0 degC to the triple point: IAPWS-95's saturation solve in iapws starts at 273.16 K.
-        p_sat = iapws.IAPWS97(T=T, x=0).P * 1e6
-    return float(p_sat), float(sat.Liquid.rho), float(sat.Liquid.dpdrho_T * 1e6)
+        # 0 degC to the triple point: IAPWS-95's saturation line starts at 273.16 K.
+        p_sat = _if97_saturation_pressure(T)
+    return float(p_sat), float(sat.rhomass()), float(sat.first_partial_deriv(_cp.iP, _cp.iDmass, _cp.iT))
 
 
 def vapour_pressure_si(T):
@@ -136,31 +162,34 @@ def vapour_pressure_si(T):
 
 
 def _liquid_state(T: float, p: float, p_sat: float, rho_sat: float, slope_sat: float):
-    """The IAPWS-95 state (an iapws.IAPWS95 object) of the liquid at T (K) and p (Pa), p > p_sat.
+    """The IAPWS-95 state (a CoolProp AbstractState) of the liquid at T (K) and p (Pa), p > p_sat.
 
-    iapws's own (T, p) solve starts from IAPWS-97 and, just above the saturation
-    pressure (within 1e-6 of it), can land on the vapour root while labelling it liquid. Here
-    p(rho) is solved on the liquid branch: Newton's method on IAPWS-95's (T, rho)
-    states, safeguarded by bisection in a bracket [saturated liquid, 1250 kg/m3].
+    CoolProp's own (T, p) flash refuses pressures within 1e-6 of the saturation
+    pressure (and a (T, p) solve there can land on the vapour root). Here p(rho) is
+    solved on the liquid branch: Newton's method on IAPWS-95's (T, rho) states,
+    safeguarded by bisection in a bracket [saturated liquid, 1250 kg/m3], started
+    from CoolProp's (T, p) density where it gives one.
     """
     lo = rho_sat if T >= _T_TRIPLE else rho_sat - 0.01  # p(lo) <= p_sat < p: the liquid is denser
     hi = _RHO_HIGH
+    state = _state()
     try:
-        rho = float(iapws.IAPWS97(T=T, P=p * 1e-6).rho)  # IAPWS-97's density, within 1e-3 or so
-    except NotImplementedError:  # outside IAPWS-97 (not expected in range): start from saturation
+        state.update(_cp.PT_INPUTS, p, T)
+        rho = float(state.rhomass())
+    except ValueError:  # next to the saturation line or below the triple point: start from saturation
         rho = lo
-    if not lo < rho < hi:  # vapour by IAPWS-97's slightly different saturation line: step from saturation
+    if not lo < rho < hi:  # the vapour, or no start: step from saturation
         rho = rho_sat + (p - p_sat) / slope_sat
         if not lo < rho < hi:
             rho = 0.5 * (lo + hi)
     for _ in range(100):
-        state = iapws.IAPWS95(T=T, rho=rho)
-        excess = state.P * 1e6 - p
+        state.update(_cp.DmassT_INPUTS, rho, T)
+        excess = state.p() - p
         if excess > 0:
             hi = rho
         else:
             lo = rho
-        slope = state.dpdrho_T * 1e6
+        slope = state.first_partial_deriv(_cp.iP, _cp.iDmass, _cp.iT)
         new = rho - excess / slope if slope > 0 else 0.5 * (lo + hi)
         if not lo <= new <= hi:
             new = 0.5 * (lo + hi)
@@ -183,10 +212,10 @@ def water_si(T, p) -> WaterSI:
 
     Density, speed of sound and isothermal compressibility are IAPWS-95 (the
     density solved for on the liquid branch), the viscosity IAPWS 2008 at that
-    density and temperature (iapws's ``IAPWS95(...).mu``, with its critical
+    density and temperature (CoolProp's water viscosity, with its critical
     enhancement), the vapour pressure IAPWS-95's saturation line (IAPWS-97 below
     the triple point). The result is cached (models ask once per operating point;
-    one call takes about 7 ms uncached), so ``T`` and ``p`` are scalars.
+    one call takes well under a millisecond uncached), so ``T`` and ``p`` are scalars.
 
     Parameters
     ----------
@@ -205,7 +234,7 @@ def water_si(T, p) -> WaterSI:
     References
     ----------
     Wagner and Pruss (2002), IAPWS-95; Huber et al. (2009), IAPWS 2008 viscosity;
-    the iapws package 1.5.5.
+    CoolProp (Bell et al. 2014).
 
     Examples
     --------
@@ -226,15 +255,16 @@ def water_si(T, p) -> WaterSI:
         raise ValueError(f"p = {p!r} Pa is at or below the vapour pressure of water at T = {T!r} K, "
                          f"{p_sat:.6g} Pa: the water would boil (flash)")
     state = _liquid_state(T, p, p_sat, rho_sat, slope_sat)
+    rho, w = state.rhomass(), state.speed_sound()
     props = WaterSI(
-        density=float(state.rho),
-        bulk_modulus=float(state.rho * state.w**2),
-        isothermal_bulk_modulus=float(1e6 / state.kappa),  # kappa in 1/MPa
-        viscosity=float(state.mu),
+        density=float(rho),
+        bulk_modulus=float(rho * w**2),
+        isothermal_bulk_modulus=float(1.0 / state.isothermal_compressibility()),  # kappa_T in 1/Pa
+        viscosity=float(state.viscosity()),
         vapour_pressure=p_sat,
-        speed_of_sound=float(state.w),
+        speed_of_sound=float(w),
     )
-    if state.x != 0 or not all(np.isfinite(v) and v > 0 for v in astuple(props)):
+    if not all(np.isfinite(v) and v > 0 for v in astuple(props)):
         raise RuntimeError(f"IAPWS-95 gave no liquid state at T = {T!r} K, p = {p!r} Pa: {props}")
     return props
 
@@ -279,7 +309,7 @@ def _boiling(p, T, p_sat, name: str = "pressure"):
 def vapour_pressure(temperature):
     """Vapour (saturation) pressure of water: below it liquid water boils.
 
-    IAPWS-95's saturation line (the Maxwell criterion, solved by iapws;
+    IAPWS-95's saturation line (the Maxwell criterion, solved by CoolProp;
     IAPWS-97's below the triple point, 0.01 degC). Arrays broadcast.
 
     Parameters
@@ -292,7 +322,7 @@ def vapour_pressure(temperature):
 
     References
     ----------
-    Wagner and Pruss (2002), IAPWS-95; the iapws package 1.5.5.
+    Wagner and Pruss (2002), IAPWS-95; CoolProp (Bell et al. 2014).
 
     Examples
     --------
@@ -338,7 +368,7 @@ def water(temperature, pressure):
     References
     ----------
     Wagner and Pruss (2002), IAPWS-95; Huber et al. (2009), IAPWS 2008 viscosity;
-    the iapws package 1.5.5.
+    CoolProp (Bell et al. 2014).
 
     Examples
     --------

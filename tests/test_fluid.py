@@ -1,11 +1,12 @@
-"""Water properties: the IAPWS releases' own check values, the domain data, the flash guard, bad input."""
+"""Water properties: the IAPWS releases' own check values, the values of the former iapws-based model, the domain
+data, the flash guard, bad input."""
 
 import math
 
-import iapws
 import numpy as np
 import pint
 import pytest
+from CoolProp import CoolProp as CP
 from hypothesis import given
 from hypothesis import strategies as st
 
@@ -21,6 +22,47 @@ TABLE_7 = [
 TABLE_8 = [(275.0, 0.698451167e-3, 999.887406), (450.0, 0.932203564, 890.341250), (625.0, 16.9082693, 567.090385)]
 # IAPWS R12-08 (viscosity 2008), Table 4: (T K, rho kg/m3, mu uPa s); those within 100 MPa and 370 degC.
 TABLE_4 = [(298.15, 998.0, 889.735100), (373.15, 1000.0, 307.883622), (433.15, 1000.0, 217.685358)]
+
+# The same functions when they were computed with the iapws package 1.5.5 (GPL-3.0, no longer a dependency):
+# (T degC, p MPa, density, bulk_modulus, isothermal_bulk_modulus, viscosity, vapour_pressure, speed_of_sound), SI.
+IAPWS_1_5_5 = [
+    (0, 0.1, 999.842411384, 1966360900.59, 1965211977.99, 0.00179175915059, 611.212677444, 1402.38041398),
+    (20, 0.1, 998.206543498, 2193402838.47, 2179055290.95, 0.0010015965513, 2339.31818334, 1482.34398126),
+    (20, 10, 1002.69461521, 2252258063.98, 2234932126.52, 0.000998776981403, 2339.31818334, 1498.73460117),
+    (20, 40, 1015.74645552, 2435769419, 2407421453.62, 0.00099299498813, 2339.31818334, 1548.5507007),
+    (100, 1, 958.770655756, 2288870667.72, 2046148738.19, 0.000281825180491, 101417.99666, 1545.08814406),
+    (150, 20, 927.690542211, 2134317322.49, 1760874913.95, 0.000187506204612, 476164.53797, 1516.79863829),
+    (200, 10, 870.935282033, 1615988846.73, 1203179036.59, 0.000136704744046, 1554927.90047, 1362.15408551),
+    (250, 40, 834.286137634, 1432558229.8, 992092801.627, 0.000115540369999, 3976174.93065, 1310.38414058),
+    (300, 10, 715.287525846, 608976946.905, 326892358.307, 8.6433257375e-05, 8587904.94084, 922.699107686),
+    (300, 40, 764.363384047, 971788475.548, 595840136.347, 9.60811541054e-05, 8587904.94084, 1127.55032629),
+    (340, 20, 637.230651945, 360905562.657, 157231800.41, 7.41607044492e-05, 14600677.3719, 752.572698225),
+    (370, 30, 579.090722423, 261201338.786, 97935398.1179, 6.71150406979e-05, 21043563.1475, 671.605734496),
+]
+# (T degC, vapour pressure Pa) by iapws 1.5.5 (IAPWS-97's line below the triple point, 0.01 degC).
+IAPWS_1_5_5_SATURATION = [
+    (0.0, 611.212677444345),
+    (0.005, 611.4348029517448),
+    (0.01, 611.6570000106632),
+    (20.0, 2339.318183336836),
+    (100.0, 101417.9966599509),
+    (200.0, 1554927.9004668032),
+    (300.0, 8587904.940835398),
+    (370.0, 21043563.14746592),
+]
+
+
+def _iapws95(T, rho):
+    """CoolProp's IAPWS-95 state at (T K, rho kg/m3)."""
+    state = CP.AbstractState("HEOS", "Water")
+    state.update(CP.DmassT_INPUTS, rho, T)
+    return state
+
+
+def _saturated_liquid_density(T):
+    state = CP.AbstractState("HEOS", "Water")
+    state.update(CP.QT_INPUTS, 0.0, T)
+    return state.rhomass()
 
 
 @pytest.mark.parametrize("T, rho, p, w", TABLE_7)
@@ -44,7 +86,7 @@ def test_iapws95_table_8_saturation_pressure(T, p_sat, rho_liquid):
 
 def test_iapws2008_viscosity_at_a_published_state_through_the_pressure():
     # Table 4 gives (T, rho); the model takes (T, p): p from IAPWS-95 at that state (2.217 MPa).
-    p = iapws.IAPWS95(T=298.15, rho=998.0).P * 1e6
+    p = _iapws95(298.15, 998.0).p()
     props = fluid.water_si(298.15, p)
     assert props.density == pytest.approx(998.0, rel=1e-10)
     assert props.viscosity == pytest.approx(889.735100e-6, rel=1e-8)
@@ -52,8 +94,26 @@ def test_iapws2008_viscosity_at_a_published_state_through_the_pressure():
 
 @pytest.mark.parametrize("T, rho, mu", TABLE_4)
 def test_iapws2008_viscosity_table_4_in_the_dependency(T, rho, mu):
-    # The viscosity water_si reads is iapws's IAPWS95(...).mu; guard it against a changed dependency.
-    assert iapws.IAPWS95(T=T, rho=rho).mu == pytest.approx(mu * 1e-6, rel=1e-8)
+    # The viscosity water_si reads is CoolProp's; guard it against a changed dependency.
+    assert _iapws95(T, rho).viscosity() == pytest.approx(mu * 1e-6, rel=1e-8)
+
+
+FIELDS = ("density", "bulk_modulus", "isothermal_bulk_modulus", "viscosity", "vapour_pressure", "speed_of_sound")
+
+
+@pytest.mark.parametrize("state", IAPWS_1_5_5, ids=lambda s: f"{s[0]:g}C-{s[1]:g}MPa")
+def test_the_numbers_did_not_move_from_iapws_to_coolprop(state):
+    # Every property at 12 states from 0 to 370 degC and 0.1 to 40 MPa as the iapws-based model gave them
+    # (seen: within 3e-11 relative; the vapour pressure is the loosest, the rest within 7e-12).
+    t_c, p_mpa, *expected = state
+    props = fluid.water_si(t_c + 273.15, p_mpa * 1e6)
+    for name, value in zip(FIELDS, expected, strict=True):
+        assert getattr(props, name) == pytest.approx(value, rel=1e-9), name
+
+
+@pytest.mark.parametrize("t_c, p_sat", IAPWS_1_5_5_SATURATION)
+def test_the_vapour_pressure_did_not_move_from_iapws_to_coolprop(t_c, p_sat):
+    assert fluid.vapour_pressure_si(t_c + 273.15) == pytest.approx(p_sat, rel=1e-9)
 
 
 def test_domain_data_20_C_and_100_C():
@@ -114,10 +174,11 @@ def test_isentropic_modulus_exceeds_isothermal_and_the_gap_grows_with_temperatur
 
 
 def test_liquid_branch_just_above_saturation_near_the_critical_point():
-    # iapws's own (T, p) solve lands on the vapour root here (about 160 kg/m3); water_si stays on the liquid.
+    # A (T, p) flash refuses this state (CoolProp's) or lands on the vapour root (iapws's, about 160 kg/m3);
+    # water_si stays on the liquid.
     T = 636.879
     p = fluid.vapour_pressure_si(T) * (1 + 1e-6)
-    rho_liquid = iapws.IAPWS95(T=T, x=0).Liquid.rho
+    rho_liquid = _saturated_liquid_density(T)
     assert fluid.water_si(T, p).density == pytest.approx(rho_liquid, rel=1e-5)
     assert rho_liquid > 500
 
@@ -229,5 +290,5 @@ def test_every_accepted_state_is_a_finite_liquid(t_c, lift):
               props.vapour_pressure, props.speed_of_sound]
     assert all(math.isfinite(v) and v > 0 for v in values)
     assert props.bulk_modulus > props.isothermal_bulk_modulus
-    assert props.density >= iapws.IAPWS95(T=max(T, 273.16), x=0).Liquid.rho * (1 - 1e-4)
-    assert iapws.IAPWS95(T=T, rho=props.density).P * 1e6 == pytest.approx(p, rel=1e-6, abs=1e-2)
+    assert props.density >= _saturated_liquid_density(max(T, 273.16)) * (1 - 1e-4)
+    assert _iapws95(T, props.density).p() == pytest.approx(p, rel=1e-6, abs=1e-2)
