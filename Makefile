@@ -5,7 +5,7 @@ PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
-.PHONY: book test lint unit lab outputs clean
+.PHONY: book test lint unit lab outputs notice clean
 
 $(STAMP): requirements.txt pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -45,6 +45,10 @@ test: lint book unit
 ## outputs: re-execute the chapters in place to refresh their stored outputs for nbval
 outputs: $(STAMP)
 	$(PY) tools/execute_notebooks.py chapters/*.ipynb
+
+## notice: regenerate THIRD_PARTY_LICENSES.md from the installed packages' metadata (a test checks it)
+notice: $(STAMP)
+	$(PY) tools/third_party_notice.py
 
 clean:
 	rm -rf _build _vendor
