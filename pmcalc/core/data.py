@@ -14,6 +14,7 @@ import os
 import tomllib
 from dataclasses import dataclass
 from functools import cache
+from importlib import resources
 from pathlib import Path
 
 import numpy as np
@@ -29,10 +30,21 @@ class DataError(ValueError):
 
 
 def data_dir() -> Path:
-    """``data/`` of the repository (or ``$PMCALC_DATA``)."""
-    path = Path(os.environ.get("PMCALC_DATA", Path(__file__).resolve().parents[2] / "data"))
+    """The folder of the data files: ``$PMCALC_DATA`` if set, else the copy installed with the package
+    (``pmcalc/data`` in a wheel, read through :mod:`importlib.resources`), else the checkout's ``data/``
+    (an editable install or a clone on the path)."""
+    if os.environ.get("PMCALC_DATA"):
+        path = Path(os.environ["PMCALC_DATA"])
+        if not path.is_dir():
+            raise DataError(f"data directory {path} not found (PMCALC_DATA names it)")
+        return path
+    packaged = resources.files("pmcalc") / "data"
+    if isinstance(packaged, Path) and packaged.is_dir():
+        return packaged
+    path = Path(__file__).resolve().parents[2] / "data"
     if not path.is_dir():
-        raise DataError(f"data directory {path} not found (set PMCALC_DATA to the repo's data/)")
+        raise DataError(f"data directory {path} not found, nor installed with pmcalc "
+                        "(set PMCALC_DATA to the repo's data/)")
     return path
 
 
