@@ -1,11 +1,11 @@
-# The report's two entry points: `make book` and `make test` (each sets up .venv first).
+# The report's entry points: `make book`, `make pdf` and `make test` (each sets up .venv first).
 PYTHON ?= python3.11
 VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
-.PHONY: book test lint unit lab outputs notice clean
+.PHONY: book pdf test lint unit lab outputs notice clean
 
 $(STAMP): requirements.txt pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -27,6 +27,11 @@ _vendor/mathjax/tex-chtml.js: $(STAMP)
 book: $(STAMP) _vendor/mathjax/tex-chtml.js
 	$(VENV)/bin/jupyter-book build . -W -n --keep-going
 
+## pdf: build the book, then print it with headless Chromium to _build/pdf/piston-motor-report.pdf
+## (page screenshots by pdftoppm in _build/pdf/pages/)
+pdf: book
+	$(PY) tools/print_pdf.py _build/html _build/pdf/piston-motor-report.pdf
+
 lint: $(STAMP)
 	$(VENV)/bin/ruff check .
 
@@ -37,10 +42,11 @@ lab: $(STAMP) $(LAB_SETTINGS)
 ## unit: pytest on pmcalc (unit, property, doctests) and nbval on the chapters
 unit: $(STAMP) $(LAB_SETTINGS)
 	$(PY) -m pytest tests pmcalc chapters --doctest-modules --nbval --nbval-current-env \
-		--nbval-sanitize-with tests/nbval_sanitize.cfg --book-html _build/html
+		--nbval-sanitize-with tests/nbval_sanitize.cfg --book-html _build/html \
+		--book-pdf _build/pdf/piston-motor-report.pdf
 
-## test: everything CI runs: lint, the book build, then all tests
-test: lint book unit
+## test: everything CI runs: lint, the book build and its PDF, then all tests (the PDF's and the wheel's too)
+test: lint book pdf unit
 
 ## outputs: re-execute the chapters in place to refresh their stored outputs for nbval
 outputs: $(STAMP)

@@ -18,10 +18,12 @@ bibtex_bibfiles:
 parse:
   myst_enable_extensions: [dollarmath, amsmath, colon_fence, deflist]
 
-# Where the report is published, for the launch buttons (Binder, Colab). Assumed: the project has no
-# public repository yet; set the address here when it has (Binder and Colab read the chapters from it).
+# Where the report is published, for the launch buttons (Binder, Colab), which read the chapters from it. The
+# project has no public repository yet: url stays empty, and the book then shows no launch button and links no
+# repository (tools/launch_links.py). Set the address here when there is one, or at build time:
+# PMCALC_REPOSITORY_URL=https://<host>/<owner>/<name> make book.
 repository:
-  url: https://github.com/pmcalc/piston-motor-report
+  url: ""
   path_to_book: ""
   branch: main
 
@@ -43,13 +45,16 @@ launch_buttons:
 sphinx:
   # Merge the theme options below into Jupyter Book's (launch buttons, repository) instead of replacing them.
   recursive_update: true
+  # Launch buttons only with a configured repository address (repository.url or PMCALC_REPOSITORY_URL).
+  local_extensions:
+    launch_links: tools
   config:
     # Jupyter Book's default extensions without sphinx_thebe: the report launches no live kernels
     # in the page (thebe would load from unpkg.com), and sphinx-thebe 0.3.1 writes its inline
     # config script twice, a JavaScript error in every page ("THEBE_JS_URL already declared").
     extensions: [sphinx_togglebutton, sphinx_copybutton, myst_nb, jupyter_book, sphinx_comments,
                  sphinx_external_toc, sphinx.ext.intersphinx, sphinx_design, sphinx_book_theme,
-                 sphinxcontrib.bibtex]
+                 sphinxcontrib.bibtex, launch_links]
     nb_execution_raise_on_error: true
     nb_output_stderr: warn
     nb_render_markdown_format: myst

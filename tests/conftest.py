@@ -14,6 +14,8 @@ settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
 def pytest_addoption(parser):
     parser.addoption("--book-html", default=None,
                      help="built HTML report to check (make test passes _build/html)")
+    parser.addoption("--book-pdf", default=None,
+                     help="printed PDF report to check (make test passes _build/pdf/piston-motor-report.pdf)")
 
 
 @pytest.fixture
