@@ -28,7 +28,7 @@ return quantities, and broadcast over arrays point by point.
 
 Until pmcalc 0.1 the same formulations came from the ``iapws`` package (GPL-3.0);
 CoolProp (MIT) gives the same numbers to within 1e-10 (``tests/test_fluid.py``
-keeps reference values computed with iapws 1.5.5) in about a hundredth of the time.
+keeps reference values computed with iapws 1.5.5) in about a fiftieth of the time (0.13 ms a state).
 
 References: Wagner and Pruss (2002); IAPWS R6-95(2018); Huber et al. (2009),
 IAPWS R12-08; Wagner et al. (2000), IAPWS-IF97; Bell et al. (2014), CoolProp.
