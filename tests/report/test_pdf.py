@@ -7,7 +7,7 @@ import re
 from pathlib import Path
 
 import pytest
-from browsing import unavailable
+from browsing import chromium, guard_network, serve, unavailable
 from bs4 import BeautifulSoup
 from pypdf import PdfReader
 
@@ -206,3 +206,35 @@ def test_screenshots_of_a_few_pages_for_review(pdf):
     assert len(shots) >= 5
     for shot in shots:
         assert shot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and shot.stat().st_size > 10_000, shot
+
+
+LAYOUT = """() => {
+  const style = s => { const e = document.querySelector(s); return e ? getComputedStyle(e) : null; };
+  const display = s => { const c = style(s); return c ? c.display : 'absent'; };
+  return {sidebar: display('.bd-sidebar-primary'), contents: display('.bd-sidebar-secondary'),
+          header: display('.bd-header'), navigation: display('.prev-next-area'),
+          buttons: display('.article-header-buttons'), output: style('div.cell_output pre').whiteSpace,
+          code: style('div.cell_input pre').whiteSpace, figure: style('figure').breakInside};
+}"""
+
+
+def test_the_print_stylesheet_lays_a_chapter_out_for_paper(request):
+    # The browser's own Print of a chapter (not only make pdf): print.css removes the screen layout.
+    path = request.config.getoption("--book-html")
+    if path is None:
+        pytest.skip("no --book-html given (make test builds the book and passes it)")
+    with serve(Path(path)) as base, chromium() as browser:
+        page = browser.new_page(viewport={"width": 1280, "height": 900})
+        outside = []
+        guard_network(page, outside)
+        page.goto(base + "chapters/03_piston_motors.html", wait_until="networkidle")
+        screen = page.evaluate(LAYOUT)
+        page.emulate_media(media="print")
+        paper = page.evaluate(LAYOUT)
+        page.close()
+    assert not outside
+    assert screen["sidebar"] != "none" and screen["header"] != "none"  # the screen layout has them
+    for part in ("sidebar", "contents", "header", "navigation", "buttons"):
+        assert paper[part] in ("none", "absent"), (part, paper[part])
+    assert paper["output"] == paper["code"] == "pre-wrap"
+    assert paper["figure"] == "avoid"
