@@ -3,6 +3,7 @@
 read from the wheel (no checkout on the path, no PMCALC_DATA); PMCALC_DATA still overrides them."""
 
 import os
+import shutil
 import subprocess
 import sys
 import venv
@@ -24,6 +25,9 @@ def _run(cmd, **kw):
 @pytest.fixture(scope="module")
 def wheel(tmp_path_factory):
     out = tmp_path_factory.mktemp("wheel")
+    # setuptools builds in the checkout's build/ (a git-ignored artefact) and never empties it: a module removed
+    # since the last build would still go into the wheel.
+    shutil.rmtree(ROOT / "build", ignore_errors=True)
     _run([sys.executable, "-m", "pip", "wheel", "--quiet", "--no-deps", "--no-build-isolation", "-w", str(out),
           str(ROOT)])
     (path,) = out.glob("pmcalc-*.whl")
