@@ -1,6 +1,7 @@
 """Water properties: the IAPWS releases' own check values, the values of the former iapws-based model, the domain
 data, the flash guard, bad input."""
 
+import csv
 import math
 
 import numpy as np
@@ -11,6 +12,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from pmcalc import Q_, fluid
+from pmcalc.core.data import data_dir
 
 # IAPWS R6-95(2018), Table 7: (T K, rho kg/m3, p MPa, w m/s) of the single-phase states in the model's range.
 TABLE_7 = [
@@ -24,21 +26,10 @@ TABLE_8 = [(275.0, 0.698451167e-3, 999.887406), (450.0, 0.932203564, 890.341250)
 TABLE_4 = [(298.15, 998.0, 889.735100), (373.15, 1000.0, 307.883622), (433.15, 1000.0, 217.685358)]
 
 # The same functions when they were computed with the iapws package 1.5.5 (GPL-3.0, no longer a dependency):
-# (T degC, p MPa, density, bulk_modulus, isothermal_bulk_modulus, viscosity, vapour_pressure, speed_of_sound), SI.
-IAPWS_1_5_5 = [
-    (0, 0.1, 999.842411384, 1966360900.59, 1965211977.99, 0.00179175915059, 611.212677444, 1402.38041398),
-    (20, 0.1, 998.206543498, 2193402838.47, 2179055290.95, 0.0010015965513, 2339.31818334, 1482.34398126),
-    (20, 10, 1002.69461521, 2252258063.98, 2234932126.52, 0.000998776981403, 2339.31818334, 1498.73460117),
-    (20, 40, 1015.74645552, 2435769419, 2407421453.62, 0.00099299498813, 2339.31818334, 1548.5507007),
-    (100, 1, 958.770655756, 2288870667.72, 2046148738.19, 0.000281825180491, 101417.99666, 1545.08814406),
-    (150, 20, 927.690542211, 2134317322.49, 1760874913.95, 0.000187506204612, 476164.53797, 1516.79863829),
-    (200, 10, 870.935282033, 1615988846.73, 1203179036.59, 0.000136704744046, 1554927.90047, 1362.15408551),
-    (250, 40, 834.286137634, 1432558229.8, 992092801.627, 0.000115540369999, 3976174.93065, 1310.38414058),
-    (300, 10, 715.287525846, 608976946.905, 326892358.307, 8.6433257375e-05, 8587904.94084, 922.699107686),
-    (300, 40, 764.363384047, 971788475.548, 595840136.347, 9.60811541054e-05, 8587904.94084, 1127.55032629),
-    (340, 20, 637.230651945, 360905562.657, 157231800.41, 7.41607044492e-05, 14600677.3719, 752.572698225),
-    (370, 30, 579.090722423, 261201338.786, 97935398.1179, 6.71150406979e-05, 21043563.1475, 671.605734496),
-]
+# (T degC, p MPa, density, bulk_modulus, isothermal_bulk_modulus, viscosity, vapour_pressure, speed_of_sound), SI,
+# from data/water_iapws_reference.csv (which the verification chapter reads too).
+with (data_dir() / "water_iapws_reference.csv").open(newline="") as _fh:
+    IAPWS_1_5_5 = [tuple(float(row[k]) for k in list(row)[:8]) for row in csv.DictReader(_fh)]
 # (T degC, vapour pressure Pa) by iapws 1.5.5 (IAPWS-97's line below the triple point, 0.01 degC).
 IAPWS_1_5_5_SATURATION = [
     (0.0, 611.212677444345),
