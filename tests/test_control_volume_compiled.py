@@ -19,8 +19,8 @@ MODELS = {"design": {}, "hot": {"temperature": Q_(300, "degC")}, "cycloidal, und
 
 
 def test_the_kernels_are_what_sympy_prints_now():
-    path = Path(compiled.__file__).with_name("_kernels.py")
-    assert path.read_text() == kernel_source(), "regenerate with tools/generate_kernels.py"
+    path = Path(compiled.__file__).with_name("kernels.py")
+    assert path.read_text() == kernel_source(), "regenerate with tools/generatekernels.py"
 
 
 @pytest.mark.parametrize("name", MODELS)

@@ -4,8 +4,8 @@
 the three cam laws' rise (z, dz/dtheta; :func:`pmcalc.equations.axial.law_kinematics`), the signed
 orifice of eq. (25) and its slope (:func:`pmcalc.equations.control_volume.smooth_orifice`), the chamber's
 effective bulk modulus and its slope (:mod:`pmcalc.equations.chamber_fluid`) and eq. (24) itself. The
-text is committed as ``_kernels.py`` (so numba can cache the machine code next to it) and
-``tools/generate_kernels.py`` rewrites it; a test fails when it differs from what sympy prints now, so the
+text is committed as ``kernels.py`` (so numba can cache the machine code next to it) and
+``tools/generatekernels.py`` rewrites it; a test fails when it differs from what sympy prints now, so the
 compiled path cannot drift from the equations.
 """
 
@@ -21,7 +21,7 @@ from ..equations import get
 from ..equations.axial import LAWS, law_kinematics
 
 HEADER = '''"""Equation kernels of the compiled solver, GENERATED from pmcalc's sympy objects by
-pmcalc.control_volume.codegen (run tools/generate_kernels.py); do not edit by hand."""
+pmcalc.control_volume.codegen (run tools/generatekernels.py); do not edit by hand."""
 
 import math
 
@@ -59,7 +59,7 @@ def effective_modulus() -> tuple[list[sp.Symbol], sp.Expr]:
 
 
 def kernel_source() -> str:
-    """The text of ``_kernels.py``."""
+    """The text of ``kernels.py``."""
     parts = [HEADER]
     S, m, th = sym("S"), sym("m"), sym("theta")
     for law in LAWS:

@@ -5,7 +5,7 @@ The same model as :meth:`MotorModel.system_si` (a test holds the two to 1e-12 at
 same method as scipy's ``Radau`` (order 5, three-stage collocation, its Newton iteration, error estimate,
 step-size rule and dense output, ported line for line for two states; a test holds the two solutions
 together to the tolerance). Python's per-call overhead, which takes most of a scipy solve of a system
-this small, is gone. The equations themselves are printed from sympy into ``_kernels.py``
+this small, is gone. The equations themselves are printed from sympy into ``kernels.py``
 (:mod:`.codegen`); this module holds the algorithms: the cam's fold, the port windows, the gap tables'
 Hermite interpolation, the assembly, and the integrator. numba caches the machine code on disk, so only
 the first run on a machine compiles (some seconds).
@@ -20,7 +20,7 @@ import math
 import numpy as np
 from numba import njit
 
-from . import _kernels as k
+from . import kernels as k
 
 #: The positions of the parameters in the array the kernels read (built by :func:`pack`).
 LAYOUT = ("law", "S", "m", "A", "V0", "period", "A_max", "r0", "r1", "rr", "t0", "t1", "tr", "k", "p_cr", "P_s",

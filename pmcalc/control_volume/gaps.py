@@ -41,7 +41,7 @@ def _law_functions():
 
 
 @cache
-def _table(ratio: float, K: float, eps: float):
+def table(ratio: float, K: float, eps: float):
     """ln X_g nodes (uniform), ln Re and d ln Re / d ln X_g at them, for one gap shape (cached)."""
     G, dG, _ = _law_functions()
     re = np.geomspace(RE_LAMINAR, RE_TABLE_TOP, 40000)
@@ -79,7 +79,7 @@ class Gap:
     def loss_coefficient(self) -> float:
         return gf.K_ENTRANCE_EXIT if self.law == "regimes" else 0.0
 
-    def _constants(self, rho: float, mu: float):
+    def constants(self, rho: float, mu: float):
         Dh = self.hydraulic_diameter
         ratio = self.length / Dh
         lam = _law_functions()[2](self.eccentricity) * ratio  # (f Re)_lam L / D_h
@@ -89,13 +89,13 @@ class Gap:
         """|Re| of the pressure flow at pressure differences ``dp`` (Pa; arrays)."""
         if self.clearance == 0:
             return np.zeros_like(np.asarray(dp, dtype=float))
-        kx, _, lam, ratio = self._constants(rho, mu)
+        kx, _, lam, ratio = self.constants(rho, mu)
         X = kx * np.abs(np.asarray(dp, dtype=float))
         K = self.loss_coefficient
         low = (2 * X / (lam + np.sqrt(lam**2 + 4 * K * X)))  # K Re^2 + lam Re = X, the stable root
         if self.law == "laminar":
             return X / lam
-        u, lr, sl = _table(ratio, K, self.eccentricity)
+        u, lr, sl = table(ratio, K, self.eccentricity)
         h = u[1] - u[0]
         s = (np.log(np.maximum(X, 1e-300)) - u[0]) / h
         i = np.clip(s.astype(int), 0, len(u) - 2)
@@ -110,19 +110,19 @@ class Gap:
         dp = np.asarray(dp, dtype=float)
         if self.clearance == 0:
             return np.zeros_like(dp)
-        _, kq, _, _ = self._constants(rho, mu)
+        _, kq, _, _ = self.constants(rho, mu)
         return np.sign(dp) * kq * self.reynolds_si(dp, rho, mu)
 
     def scalar(self, rho: float, mu: float):
         """``f(dp) -> (Q_l, dQ_l/d dp)`` for one pressure difference in plain Python (the solver's inner loop)."""
         if self.clearance == 0:
             return lambda dp: (0.0, 0.0)
-        kx, kq, lam, ratio = self._constants(rho, mu)
+        kx, kq, lam, ratio = self.constants(rho, mu)
         K = self.loss_coefficient
         if self.law == "laminar":
             g = kq * kx / lam
             return lambda dp: (g * dp, g)
-        u, lr, sl = _table(ratio, K, self.eccentricity)
+        u, lr, sl = table(ratio, K, self.eccentricity)
         u0, h = float(u[0]), float(u[1] - u[0])
         x_low = math.exp(u0)
         lr, sl, last = lr.tolist(), sl.tolist(), len(u) - 2

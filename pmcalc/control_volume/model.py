@@ -359,14 +359,15 @@ class MotorModel:
         """The parameter array and gap tables of the compiled right-hand side (:mod:`.compiled`): the same
         values :meth:`system_si` binds, in the layout :data:`.compiled.LAYOUT` defines."""
         from . import compiled
-        from .gaps import _table
+        from .gaps import table
 
         si, ports = self.si, self.ports
         (r0, r1), (t0, t1) = ports.windows()
         gaps = self.gaps()
         values = dict(law=compiled.LAWS.index(self.module.cam.law), S=self.module.cam.stroke_si,
                       m=self.module.cam.harmonics, A=self.module.piston_area_si, V0=si.V_0, period=ports.period,
-                      A_max=si.A_max, r0=r0, r1=r1, rr=ports._ramp(r0, r1), t0=t0, t1=t1, tr=ports._ramp(t0, t1),
+                      A_max=si.A_max, r0=r0, r1=r1, rr=ports.window_ramp(r0, r1), t0=t0, t1=t1,
+                      tr=ports.window_ramp(t0, t1),
                       k=si.C_d * math.sqrt(2 / op.rho), p_cr=si.p_cr, P_s=op.P_s, P_e=op.P_e, omega=op.omega,
                       drag=-gaps["piston"].width * gaps["piston"].clearance / 2 * op.omega,
                       K0=op.fluid.K_0, K1=op.fluid.K_1, p_v=op.fluid.p_v, x_g0=op.fluid.x_g0, n_g=op.fluid.n_g,
@@ -374,14 +375,14 @@ class MotorModel:
         tabs = []
         for prefix, gap in (("p_", gaps["piston"]), ("g_", gaps["gland"])):
             if gap.clearance == 0:
-                mode, consts, table = compiled.GAP_SHUT, (1.0, 0.0, 1.0, 0.0), (np.zeros(2), np.zeros(1), np.zeros(2))
+                mode, consts, tab = compiled.GAP_SHUT, (1.0, 0.0, 1.0, 0.0), (np.zeros(2), np.zeros(1), np.zeros(2))
             else:
-                kx, kq, lam, ratio = gap._constants(op.rho, op.mu)
+                kx, kq, lam, ratio = gap.constants(op.rho, op.mu)
                 consts = (kx, kq, lam, gap.loss_coefficient)
                 mode = compiled.GAP_LAMINAR if gap.law == "laminar" else compiled.GAP_TABLE
-                table = _table(ratio, gap.loss_coefficient, gap.eccentricity) if mode == compiled.GAP_TABLE else (
+                tab = table(ratio, gap.loss_coefficient, gap.eccentricity) if mode == compiled.GAP_TABLE else (
                     np.zeros(2), np.zeros(2), np.zeros(2))
-            u, lr, sl = table
+            u, lr, sl = tab
             values.update({prefix + "kx": consts[0], prefix + "kq": consts[1], prefix + "lam": consts[2],
                            prefix + "K": consts[3], prefix + "u0": u[0], prefix + "h": (u[1] - u[0]) if len(u) > 1
                            else 1.0, prefix + "xlow": math.exp(u[0]) if mode == compiled.GAP_TABLE else 0.0,

@@ -42,14 +42,15 @@ class PortTiming:
         beta, adv, half = self.period / 2, self.advance, self.overlap / 2
         return (-adv - half, beta - adv + half), (beta - adv - half, self.period - adv + half)
 
-    def _ramp(self, start: float, end: float) -> float:
+    def window_ramp(self, start: float, end: float) -> float:
+        """The ramp of a window [start, end]: theta_r, at most half the window."""
         return min(self.ramp, 0.5 * (end - start))
 
     def opening(self, phi, start: float, end: float) -> np.ndarray:
         """A port's opening (0..1) on [start, end] of the periodic angle ``phi`` (arrays)."""
         phi = np.asarray(phi, dtype=float)
         out = np.zeros_like(phi)
-        ramp = self._ramp(start, end)
+        ramp = self.window_ramp(start, end)
         for k in (-1.0, 0.0, 1.0):
             p = phi + k * self.period
             up = np.clip((p - start) / ramp, 0.0, 1.0)
@@ -70,7 +71,7 @@ class PortTiming:
         a shifted angle outside a window adds exactly nothing, so only those inside are evaluated."""
         period, area = self.period, self.area
         (r0, r1), (t0, t1) = self.windows()
-        rr, tr = self._ramp(r0, r1), self._ramp(t0, t1)
+        rr, tr = self.window_ramp(r0, r1), self.window_ramp(t0, t1)
 
         def one(phi, start, end, ramp):
             total = 0.0

@@ -1,5 +1,5 @@
 """Equation kernels of the compiled solver, GENERATED from pmcalc's sympy objects by
-pmcalc.control_volume.codegen (run tools/generate_kernels.py); do not edit by hand."""
+pmcalc.control_volume.codegen (run tools/generatekernels.py); do not edit by hand."""
 
 import math
 
