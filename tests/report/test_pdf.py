@@ -159,7 +159,7 @@ def test_every_figure_caption_is_in_the_pdf_with_its_figure_on_the_same_page(pdf
             top = hits[0]["captions"][start]
             assert any(bottom <= top + 1 for _, bottom in hits[0]["images"]), (label, hits[0]["number"])
             captions += 1
-    assert captions == 24
+    assert captions == 25  # 24 in chapters 1-6 and the verification chapter's one
 
 
 def test_every_labelled_equation_is_typeset_with_its_number_in_its_chapter(pdf, html_pages):
