@@ -212,3 +212,11 @@ def test_convergence_varies_the_tolerance_and_the_transition(model):
     assert [r.parameter for r in rows] == ["rtol", "rtol", "orifice_transition", "orifice_transition"]
     torques = [r.mean_torque.m for r in rows]
     assert max(torques) / min(torques) - 1 < 2e-3
+
+
+def test_the_friction_factor_shown_in_parts_is_the_one_computed():
+    from pmcalc.equations import gap_flow as gf
+
+    parts = gf.friction_factor_parts()  # raises if the parts do not substitute back to friction_factor()
+    assert [str(p.lhs) for p in parts] == ["f_D", "A_C", "B_C", "Re_*"]
+    assert gf.laminar_limit_is_annular_leakage()

@@ -125,3 +125,32 @@ def laminar_limit_is_annular_leakage() -> bool:
 def couette_flow() -> sp.Eq:
     """Q_c = W_g c_r U_w / 2: the flow a wall moving at U_w drags through a gap (plane Couette flow, stated)."""
     return sp.Eq(sym("Q_c"), sym("W_g") * sym("c_r") * sym("U_w") / 2)
+
+
+@cache
+def friction_factor_parts() -> tuple[sp.Eq, sp.Eq, sp.Eq, sp.Eq]:
+    """:func:`friction_factor` in the four short lines a page can show (unevaluated, as Churchill prints them):
+    f_D of Re* through Churchill's A and B, and Re*; checked by sympy to substitute back to the one expression."""
+    from sympy.parsing.sympy_parser import parse_expr
+
+    names = {"Re_s": sp.Symbol("Re_*", positive=True), "A": sp.Symbol("A_C", positive=True),
+             "B": sp.Symbol("B_C", positive=True), "log": sp.log, "Rational": sp.Rational, "Re": sym("Re_g"),
+             "e": sym("e_g")}
+    forms = {"f": "8*((8/Re_s)**12 + (A + B)**Rational(-3, 2))**Rational(1, 12)",
+             "A": "(2.457*log((Re_s/7)**0.9))**16", "B": "(37530/Re_s)**16",
+             "Re_s": "Rational(2, 3)*Re*(1 + Rational(3, 2)*e**2)"}
+    shown = {k: parse_expr(v, local_dict=names, evaluate=False) for k, v in forms.items()}
+    exact = {k: parse_expr(v.replace("2.457", "(2457/1000)").replace("0.9", "(9/10)"), local_dict=names)
+             for k, v in forms.items()}
+    re_star = exact["Re_s"]
+    if sp.simplify(re_star - 64 * sym("Re_g") / laminar_product()) != 0:
+        raise RuntimeError("Re* is not 64 Re / (f Re)_lam")
+    whole = exact["f"].subs({names["A"]: exact["A"], names["B"]: exact["B"]}).subs(names["Re_s"], re_star)
+    one = friction_factor().rhs
+    for re, e in ((300.0, 0.0), (3000.0, 0.3), (1e5, 0.0)):  # laminar, transitional, turbulent (simplify: minutes)
+        at = {sym("Re_g"): re, sym("e_g"): e}
+        if abs(float(whole.subs(at)) / float(one.subs(at)) - 1) > 1e-12:
+            raise RuntimeError("the friction factor's parts are not friction_factor()")
+    return (sp.Eq(sym("f_D"), shown["f"], evaluate=False), sp.Eq(names["A"], shown["A"], evaluate=False),
+            sp.Eq(names["B"], shown["B"], evaluate=False),
+            sp.Eq(names["Re_s"], shown["Re_s"], evaluate=False))

@@ -9,10 +9,11 @@ import pytest
 
 CHAPTERS = {1: "chapters/01_requirements.html", 2: "chapters/02_reference_pdm.html",
             3: "chapters/03_piston_motors.html", 4: "chapters/04_control_volume.html",
-            5: "chapters/05_rotary_module.html", 6: "chapters/06_conclusions.html"}
-EQUATIONS = {1: [1, 2, 3, 4], 2: [], 3: list(range(5, 16)), 4: list(range(16, 26)), 5: [], 6: []}
-FIGURES = {1: 1, 2: 3, 3: 11, 4: 4, 5: 5, 6: 0}
-EXPLORERS = {1: "RequirementsExplorer", 3: "CamExplorer", 4: "ControlVolumeExplorer", 5: "RotaryExplorer"}
+            5: "chapters/04a_verification.html", 6: "chapters/05_rotary_module.html",
+            7: "chapters/06_conclusions.html"}
+EQUATIONS = {1: [1, 2, 3, 4], 2: [], 3: list(range(5, 16)), 4: list(range(16, 26)), 5: [], 6: [], 7: []}
+FIGURES = {1: 1, 2: 3, 3: 11, 4: 4, 5: 1, 6: 5, 7: 0}
+EXPLORERS = {1: "RequirementsExplorer", 3: "CamExplorer", 4: "ControlVolumeExplorer", 6: "RotaryExplorer"}
 PAGES = ("intro.html", *CHAPTERS.values(), "chapters/nomenclature.html", "chapters/bibliography.html")
 
 
@@ -108,9 +109,11 @@ def test_summaries_and_citations_rendered(book_html):
     text = page(book_html, CHAPTERS[4])
     assert "Figure 14 summary" in text and "Convergence at the design point" in text
     text = page(book_html, CHAPTERS[5])
-    assert "Figure 15 summary" in text and "Largest bit each motor turns" in text
+    assert "states against iapws 1.5.5" in text and "brake" in text
     text = page(book_html, CHAPTERS[6])
-    assert "Confirmed" in text and "Qualified" in text and "Largest bit each motor turns" in text
+    assert "Figure 15 summary" in text and "Largest bit each motor turns" in text
+    text = page(book_html, CHAPTERS[7])
+    assert "Confirmed" in text and "Not assessed" in text and "Largest bit each motor turns" in text
 
 
 def test_no_resource_loaded_from_the_network(book_html):

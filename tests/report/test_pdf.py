@@ -17,7 +17,9 @@ MARGIN_PT = 16 / 25.4 * 72
 RAW_TEX = ("$$", "\\(", "\\)", "\\[", "\\]", "\\begin{", "\\frac", "\\tag{")
 CHAPTER_TITLES = {1: "Drill motor requirements", 2: "The reference PDM",
                   3: "Piston motors: from the swash plate to the axial module",
-                  4: "The control-volume model of the axial motor", 5: "The rotary piston module", 6: "Conclusions"}
+                  4: "The control-volume model of the axial motor",
+                  5: "Verification and validation of the control-volume model", 6: "The rotary piston module",
+                  7: "Conclusions"}
 
 
 def _squash(text: str) -> str:
