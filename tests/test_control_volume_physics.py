@@ -220,3 +220,18 @@ def test_the_friction_factor_shown_in_parts_is_the_one_computed():
     parts = gf.friction_factor_parts()  # raises if the parts do not substitute back to friction_factor()
     assert [str(p.lhs) for p in parts] == ["f_D", "A_C", "B_C", "Re_*"]
     assert gf.laminar_limit_is_annular_leakage()
+
+
+def test_the_valve_study_varies_one_value_at_a_time(model):
+    from pmcalc.control_volume import valve_study
+
+    study = valve_study(model, N, PS, PE, advances=Q_([0, 2], "deg"), port_areas=Q_([0.25, 1.0], "in**2"),
+                        overlaps=Q_([-15, 0], "deg"))
+    assert list(study) == ["valve_advance", "port_area", "valve_overlap"]
+    for name, rows in study.items():
+        assert [r.parameter for r in rows] == [name, name]
+    # the design's own value reproduces the design solve; each other row differs from it
+    design = model.simulate(N, PS, PE)
+    assert study["port_area"][0].mean_torque.m == pytest.approx(design.mean_torque.m, rel=1e-9)
+    assert study["port_area"][1].mean_torque > design.mean_torque  # larger ports throttle less
+    assert study["valve_overlap"][0].max_cavity_volume.m > 0.01  # the underlap cavitates

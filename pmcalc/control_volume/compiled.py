@@ -63,7 +63,8 @@ def _smoothstep(x):
 
 
 @njit(cache=True)
-def _opening(phi, start, end, ramp, period):
+def opening(phi, start, end, ramp, period):
+    """A port's opening (0..1) at the periodic angle ``phi``: the window of :class:`.ports.PortTiming`."""
     total = 0.0
     for shift in (-period, 0.0, period):
         p = phi + shift
@@ -73,7 +74,7 @@ def _opening(phi, start, end, ramp, period):
 
 
 @njit(cache=True)
-def _gap(p, o, lr, sl, dp):
+def gap(p, o, lr, sl, dp):
     """(Q, dQ/d dp) of a gap whose constants start at p[o] (kx, kq, lam, K, u0, h, x_low, mode)."""
     mode = p[o + 7]
     if mode == GAP_SHUT:
@@ -117,14 +118,14 @@ def rhs_jac(th, PA, PB, p, tabs, f, J, want_jac):
     z, v = _kinematics(int(p[0]), p[1], p[2], th)
     A, S, V0, omega, P_s, P_e, kk, p_cr = p[3], p[1], p[4], p[17], p[15], p[16], p[13], p[14]
     phi = th % p[5]
-    rise = p[6] * _opening(phi, p[7], p[8], p[9], p[5])
-    ret = p[6] * _opening(phi, p[10], p[11], p[12], p[5])
+    rise = p[6] * opening(phi, p[7], p[8], p[9], p[5])
+    ret = p[6] * opening(phi, p[10], p[11], p[12], p[5])
     V_A, V_B, dV = V0 + A * z, V0 + A * (S - z), A * v
     ka, kr = kk * rise, kk * ret
-    q_ab, g_ab = _gap(p, 26, tabs[0], tabs[1], PA - PB)
+    q_ab, g_ab = gap(p, 26, tabs[0], tabs[1], PA - PB)
     q_ab += p[18] * v
-    q_gA, g_gA = _gap(p, 34, tabs[2], tabs[3], PA - P_e)
-    q_gB, g_gB = _gap(p, 34, tabs[2], tabs[3], PB - P_e)
+    q_gA, g_gA = gap(p, 34, tabs[2], tabs[3], PA - P_e)
+    q_gB, g_gB = gap(p, 34, tabs[2], tabs[3], PB - P_e)
     Q_A = k.orifice(ka, P_s - PA, p_cr) + k.orifice(kr, P_e - PA, p_cr) - q_ab - q_gA
     Q_B = k.orifice(kr, P_s - PB, p_cr) + k.orifice(ka, P_e - PB, p_cr) + q_ab - q_gB
     b_A, db_A = _beta(p, PA)

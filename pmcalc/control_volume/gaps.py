@@ -114,7 +114,8 @@ class Gap:
         return np.sign(dp) * kq * self.reynolds_si(dp, rho, mu)
 
     def scalar(self, rho: float, mu: float):
-        """``f(dp) -> (Q_l, dQ_l/d dp)`` for one pressure difference in plain Python (the solver's inner loop)."""
+        """``f(dp) -> (Q_l, dQ_l/d dp)`` for one pressure difference (the Python right-hand side's inner loop):
+        the compiled solver's :func:`.compiled.gap` on this gap's constants."""
         if self.clearance == 0:
             return lambda dp: (0.0, 0.0)
         kx, kq, lam, ratio = self.constants(rho, mu)
@@ -122,33 +123,11 @@ class Gap:
         if self.law == "laminar":
             g = kq * kx / lam
             return lambda dp: (g * dp, g)
+        from .compiled import GAP_TABLE, gap  # the compiled solver's own gap flow, one definition for both paths
+
         u, lr, sl = table(ratio, K, self.eccentricity)
-        u0, h = float(u[0]), float(u[1] - u[0])
-        x_low = math.exp(u0)
-        lr, sl, last = lr.tolist(), sl.tolist(), len(u) - 2
-        exp, log, sqrt = math.exp, math.log, math.sqrt
-
-        def flow(dp):
-            X = kx * (dp if dp >= 0 else -dp)
-            if X <= x_low:
-                root = sqrt(lam * lam + 4 * K * X)
-                re = 2 * X / (lam + root)
-                dre = 1 / root  # d Re / d X of K Re^2 + lam Re = X
-            else:
-                s = (log(X) - u0) / h
-                i = min(int(s), last)
-                t = s - i
-                y0, y1, m0, m1 = lr[i], lr[i + 1], sl[i] * h, sl[i + 1] * h
-                t2, t3 = t * t, t * t * t
-                ly = (2 * t3 - 3 * t2 + 1) * y0 + (t3 - 2 * t2 + t) * m0 + (-2 * t3 + 3 * t2) * y1 + (t3 - t2) * m1
-                dly = ((6 * t2 - 6 * t) * y0 + (3 * t2 - 4 * t + 1) * m0 + (-6 * t2 + 6 * t) * y1
-                       + (3 * t2 - 2 * t) * m1) / h  # d ln Re / d ln X
-                re = exp(ly)
-                dre = re * dly / X
-            q = kq * re
-            return (q if dp >= 0 else -q), kq * dre * kx
-
-        return flow
+        p = np.array([kx, kq, lam, K, u[0], u[1] - u[0], math.exp(u[0]), GAP_TABLE])
+        return lambda dp: gap(p, 0, lr, sl, dp)
 
     def laminar_equivalent(self, re):
         """Re* = 64 Re / (f_D Re)_lam, the Reynolds number the friction law reads (Jones 1976)."""

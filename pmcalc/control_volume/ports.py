@@ -17,11 +17,6 @@ from dataclasses import dataclass
 import numpy as np
 
 
-def _smoothstep(x: float) -> float:
-    x = 0.0 if x < 0.0 else (1.0 if x > 1.0 else x)
-    return x * x * (3 - 2 * x)
-
-
 @dataclass(frozen=True)
 class PortTiming:
     """The valve timing of a module of ``harmonics`` rises per revolution (all angles in rad, area in m**2)."""
@@ -67,22 +62,17 @@ class PortTiming:
         return rise, ret, ret, rise
 
     def scalar(self):
-        """``f(th) -> (rise area, return area)`` for one angle in plain Python (the solver calls it per step):
-        a shifted angle outside a window adds exactly nothing, so only those inside are evaluated."""
+        """``f(th) -> (rise area, return area)`` for one angle (the Python right-hand side calls it per step):
+        the compiled solver's window, :func:`.compiled.opening`."""
+        from .compiled import opening  # the compiled solver's own window, one definition for both paths
+
         period, area = self.period, self.area
         (r0, r1), (t0, t1) = self.windows()
         rr, tr = self.window_ramp(r0, r1), self.window_ramp(t0, t1)
 
-        def one(phi, start, end, ramp):
-            total = 0.0
-            for p in (phi - period, phi, phi + period):
-                if start < p < end:
-                    total += min(_smoothstep((p - start) / ramp), _smoothstep((end - p) / ramp))
-            return min(total, 1.0)
-
         def areas(th):
             phi = th % period
-            return area * one(phi, r0, r1, rr), area * one(phi, t0, t1, tr)
+            return area * opening(phi, r0, r1, rr, period), area * opening(phi, t0, t1, tr, period)
 
         return areas
 

@@ -46,7 +46,10 @@ class Run:
     hydraulic_power: pint.Quantity
     shaft_power: pint.Quantity
     losses: dict
+    #: The mean power stored by compressing the chambers' fluid (an O(dp/beta) remainder over a cycle, by parts
+    #: from the pressures and volumes) and the mean rate of the pistons' kinetic energy (zero over a cycle).
     compression: pint.Quantity
+    kinetic: pint.Quantity
     min_pressure: pint.Quantity
     max_pressure: pint.Quantity
     vapour_pressure: pint.Quantity
@@ -106,7 +109,7 @@ class Run:
         """(hydraulic in - shaft - losses - compression) / hydraulic in, the compression by parts from the
         pressures and volumes alone: zero to the quadrature's accuracy only if the solution is periodic and
         satisfies eq. (24)."""
-        rest = self.hydraulic_power - self.shaft_power - sum(self.losses.values()) - self.compression
+        rest = self.hydraulic_power - self.shaft_power - sum(self.losses.values()) - self.compression - self.kinetic
         return float(rest / abs(self.hydraulic_power))
 
 
@@ -153,8 +156,8 @@ def instantaneous_si(model, op, sol, th, balances: bool = True) -> dict:
     direct = direct - P_e * (supply - exhaust_out)
     cavity = np.vstack([op.fluid.cavity_fraction(P_A) * V_A, op.fluid.cavity_fraction(P_B) * V_B])
     return dict(P_A=P_A, P_B=P_B, supply_flow=supply, force=force, torque=torque, hydraulic=hydraulic,
-                throttling=throttling, leakage=leakage, friction=friction, compression=compression + kinetic,
-                compression_direct=direct + kinetic, exhaust_flow=exhaust_out, compressibility_flow=compressibility,
+                throttling=throttling, leakage=leakage, friction=friction, compression=compression, kinetic=kinetic,
+                compression_direct=direct, exhaust_flow=exhaust_out, compressibility_flow=compressibility,
                 piston_leak=np.abs(q_ab), gland_leak=q_gA + q_gB, piston_dp=P_A - P_B,
                 gland_dp=np.maximum(np.abs(P_A - P_e), np.abs(P_B - P_e)), cavity=cavity,
                 cavity_fraction=np.maximum(cavity[0] / V_A, cavity[1] / V_B))
@@ -183,7 +186,7 @@ def evaluate(model, op, sol, panels: int, points: int | None = None) -> Run:
     wts = (0.5 * width[:, None] * wq).ravel() / period  # a mean over the period
     terms = instantaneous_si(model, op, sol, th)
     mean = {k: float(np.sum(wts * terms[k])) for k in (
-        "torque", "supply_flow", "hydraulic", "throttling", "leakage", "friction", "compression",
+        "torque", "supply_flow", "hydraulic", "throttling", "leakage", "friction", "compression", "kinetic",
         "compression_direct", "exhaust_flow", "compressibility_flow", "piston_leak", "gland_leak")}
     omega, m = op.omega, model.modules
     grid = np.linspace(0.0, 2 * math.pi, 3601 if points is None else points)
@@ -220,7 +223,7 @@ def evaluate(model, op, sol, panels: int, points: int | None = None) -> Run:
         mean_torque=result(m * mean["torque"], "T_bar"), mean_supply_flow=result(m * mean["supply_flow"], "Q"),
         hydraulic_power=result(m * mean["hydraulic"], "P_h"), shaft_power=result(m * mean["torque"] * omega, "P_m"),
         losses={name: result(m * mean[name], "P_h") for name in ("throttling", "leakage", "friction")},
-        compression=result(m * mean["compression"], "P_h"),
+        compression=result(m * mean["compression"], "P_h"), kinetic=result(m * mean["kinetic"], "P_h"),
         compression_direct=result(m * mean["compression_direct"], "P_h"),
         min_pressure=result(p_min, "P"),
         max_pressure=result(max(terms["P_A"].max(), terms["P_B"].max()), "P"),
