@@ -25,18 +25,23 @@ def run(model):
     return model.simulate(N, PS, PE)
 
 
+def _sealed(model, p0_psi, fraction, rtol, points, **changes):
+    """Ports shut and no clearance: the chambers' pressures integrated over ``fraction`` of a half-period from
+    ``p0_psi``; returns the operating point, the start (Pa), the angles, the pressures there and the volumes."""
+    closed = model.with_(port_area=Q_(0, "in**2"), clearance=Q_(0, "in"), **changes)
+    op = closed.operating_point_si(N.to("rad/s").m, PS.to("Pa").m, PE.to("Pa").m)
+    rhs, jac = closed.system_si(op)
+    end = fraction * math.pi / closed.module.cam.harmonics
+    p0 = Q_(np.asarray(p0_psi, dtype=float), "psi").to("Pa").m
+    sol = solve_ivp(rhs, (0.0, end), p0, method="Radau", jac=jac, rtol=rtol, atol=1e-3, dense_output=True)
+    th = np.linspace(0.0, end, points)
+    return op, p0, th, sol.sol(th), closed.volumes_si(th)
+
+
 def test_a_closed_chamber_conserves_its_mass(model):
     # Ports shut, no leakage: the mass in each chamber is fixed, so int dP/beta_e = ln(V0/V) (eq. 19 integrated),
     # with the modulus at the chamber's own pressure, the free gas and the liner.
-    closed = model.with_(port_area=Q_(0, "in**2"), clearance=Q_(0, "in"))
-    op = closed.operating_point_si(N.to("rad/s").m, PS.to("Pa").m, PE.to("Pa").m)
-    rhs, jac = closed.system_si(op)
-    beta = math.pi / closed.module.cam.harmonics
-    p0 = np.array([PS.to("Pa").m, PE.to("Pa").m])
-    sol = solve_ivp(rhs, (0.0, 0.4 * beta), p0, method="Radau", jac=jac, rtol=1e-10, atol=1e-3, dense_output=True)
-    th = np.linspace(0.0, 0.4 * beta, 9)
-    V_A, V_B, _, _ = closed.volumes_si(th)
-    P = sol.sol(th)
+    op, p0, th, P, (V_A, V_B, _, _) = _sealed(model, [2600, 2000], 0.4, 1e-10, 9)
     G = [op.fluid.integrals(P[i])[0] - op.fluid.integrals(p0[i])[0] for i in (0, 1)]
     assert G[1] == pytest.approx(np.log(V_B[0] / V_B), rel=1e-7, abs=1e-12)
     assert G[0] == pytest.approx(np.log(V_A[0] / V_A), rel=1e-6, abs=1e-12)
@@ -44,18 +49,11 @@ def test_a_closed_chamber_conserves_its_mass(model):
 
 def test_a_closed_rigid_chamber_follows_murnaghan(model):
     # No gas, a rigid liner: the linear modulus K_0 + K_1 (P - P_e) integrates to P = P_e + K_0/K_1 ((V0/V)^K_1 - 1).
-    closed = model.with_(port_area=Q_(0, "in**2"), clearance=Q_(0, "in"), free_gas=1e-12,
-                         liner_modulus=Q_(1e15, "ksi"))  # rigid
-    op = closed.operating_point_si(N.to("rad/s").m, PS.to("Pa").m, PE.to("Pa").m)
-    rhs, jac = closed.system_si(op)
-    beta = math.pi / closed.module.cam.harmonics
-    p0 = np.array([PE.to("Pa").m, PE.to("Pa").m])
-    sol = solve_ivp(rhs, (0.0, 0.3 * beta), p0, method="Radau", jac=jac, rtol=1e-11, atol=1e-3, dense_output=True)
-    th = np.linspace(0.0, 0.3 * beta, 7)
-    _, V_B, _, _ = closed.volumes_si(th)
+    op, p0, th, P, (_, V_B, _, _) = _sealed(model, [2000, 2000], 0.3, 1e-11, 7, free_gas=1e-12,
+                                            liner_modulus=Q_(1e15, "ksi"))  # rigid
     K0, K1 = op.fluid.K_0, op.fluid.K_1
     assert 5 < K1 < 8  # water's dK/dP
-    assert sol.sol(th)[1] == pytest.approx(p0[1] + K0 / K1 * ((V_B[0] / V_B) ** K1 - 1), rel=1e-7)
+    assert P[1] == pytest.approx(p0[1] + K0 / K1 * ((V_B[0] / V_B) ** K1 - 1), rel=1e-7)
 
 
 def test_energy_is_conserved(run):
