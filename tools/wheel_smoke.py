@@ -51,4 +51,8 @@ from pmcalc.control_volume import MotorModel  # noqa: E402
 run = MotorModel.from_data(modules=3, port_area=Q_(0.5, "in**2")).simulate(Q_(200, "rpm"), Q_(2600, "psi"),
                                                                             Q_(2000, "psi"))
 print("control volume:", run.mean_torque, run.volumetric_efficiency)
+
+from pmcalc import drillstring  # noqa: E402
+
+print("drillstring:", drillstring.Drillstring.from_data().natural_frequencies(2))
 print("every model ran")

@@ -214,6 +214,14 @@ _EXTRA = [
     ("E_y", "E", "Young's modulus of the liner's steel", "ksi", "Pa", "pos", ""),
     ("nu_p", r"\nu", "Poisson's ratio of the liner's steel", "", "", "unit", ""),
     ("V_g", "V_g", "volume of free gas and vapour in a chamber (the cavity)", "in**3", "m**3", "nonneg", ""),
+    # The drillstring (issue 16): torsional sections above the motor
+    ("L_s", "L_s", "length of a drillstring section", "ft", "m", "pos", ""),
+    ("D_o", "D_o", "outer diameter of a drillstring section", "in", "m", "pos", ""),
+    ("D_i", "D_i", "inner diameter of a drillstring section", "in", "m", "nonneg", ""),
+    ("G_s", "G", "shear modulus of the string's steel", "ksi", "Pa", "pos", ""),
+    ("rho_s", r"\rho_s", "density of the string's steel", "lb/ft**3", "kg/m**3", "pos", ""),
+    ("I_b", "I_b", "mass moment of inertia lumped at the bottom of the string", "lb*ft**2", "kg*m**2", "nonneg", ""),
+    ("f_n", "f_n", "natural frequency of a torsional mode", "Hz", "Hz", "pos", ""),
     # Sizing and sweeps (chapters 2-3)
     ("d_m", "d_m", "outer diameter of a motor", "in", "m", "pos", ""),
     ("k_bm", "k_{bm}", "ratio of a bit's diameter to the motor's outer diameter (the bits a motor serves)", "", "",

@@ -1,0 +1,172 @@
+"""The drillstring above the motor: torsional sections, a lumped bottom inertia, its natural modes.
+
+The string is a series of steel tubes (drill pipe, then collars, from the top down), each a uniform shaft
+in torsion: torque T = G J_p dtheta/dx and inertia rho J_p per unit length, J_p = pi (D_o^4 - D_i^4)/32 the
+polar moment of area (Timoshenko and Young, *Vibration Problems in Engineering*, torsional vibration of
+shafts). A top drive held at its speed fixes the top (for the modes, a fixed end); the motor's housing and
+the bit are a lumped inertia I_b at the bottom. The shaft is discretised into two-node finite elements with
+linear shape functions: element stiffness G J_p / h [[1, -1], [-1, 1]] and consistent mass
+rho J_p h / 6 [[2, 1], [1, 2]] (Petyt, *Introduction to Finite Element Vibration Analysis*, ch. 3), and the
+modes are the generalised eigenproblem K x = omega^2 M x.
+
+For one uniform section the exact frequencies solve (k L) tan(k L) = rho J_p L / I_b with omega = k c,
+c = sqrt(G / rho) (fixed top, inertia at the bottom); :func:`uniform_frequencies_si` gives them, and the
+tests hold the elements to them as the mesh is refined.
+
+The SI core is :meth:`Drillstring.natural_frequencies_si`; :meth:`Drillstring.natural_frequencies` takes
+and returns quantities. Data: ``data/drillstring.toml``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import cache, cached_property
+
+import numpy as np
+import pint
+from scipy.linalg import eigh
+from scipy.optimize import brentq
+
+from .core import quantities
+from .core.data import Parameter, load_parameters
+from .core.quantities import arg, result
+
+__all__ = ["Drillstring", "Section", "design", "uniform_frequencies_si"]
+
+
+@cache
+def design() -> dict[str, Parameter]:
+    """The string of ``data/drillstring.toml`` (cached)."""
+    return load_parameters("drillstring.toml")
+
+
+@dataclass(frozen=True)
+class SectionSI:
+    """A section's values as SI floats: length, polar moment of area, shear modulus, density."""
+
+    length: float
+    polar_moment: float
+    shear_modulus: float
+    density: float
+
+    @property
+    def wave_speed(self) -> float:
+        """c = sqrt(G / rho) (m/s), the speed of torsional waves in the steel."""
+        return math.sqrt(self.shear_modulus / self.density)
+
+
+@dataclass(frozen=True)
+class Section:
+    """A uniform steel tube of the string (quantities): length, outer and inner diameter, shear modulus,
+    density."""
+
+    length: pint.Quantity
+    outer_diameter: pint.Quantity
+    inner_diameter: pint.Quantity
+    shear_modulus: pint.Quantity
+    density: pint.Quantity
+
+    def __post_init__(self):
+        _ = self.si  # validate every value once
+
+    @cached_property
+    def si(self) -> SectionSI:
+        D_o = float(arg(self.outer_diameter, "outer_diameter", "D_o"))
+        D_i = float(arg(self.inner_diameter, "inner_diameter", "D_i", high=D_o))
+        return SectionSI(length=float(arg(self.length, "length", "L_s")),
+                         polar_moment=math.pi * (D_o**4 - D_i**4) / 32,
+                         shear_modulus=float(arg(self.shear_modulus, "shear_modulus", "G_s")),
+                         density=float(arg(self.density, "density", "rho_s")))
+
+
+@dataclass(frozen=True)
+class Drillstring:
+    """Sections from the top down and the inertia lumped at the bottom (the motor's housing and the bit)."""
+
+    sections: tuple
+    bottom_inertia: pint.Quantity
+
+    def __post_init__(self):
+        if not isinstance(self.sections, tuple | list) or not self.sections or not all(
+                isinstance(s, Section) for s in self.sections):
+            raise ValueError(f"sections = {self.sections!r} must be one or more Section objects, from the top down")
+        _ = self.bottom_inertia_si  # validate
+
+    @cached_property
+    def bottom_inertia_si(self) -> float:
+        return float(arg(self.bottom_inertia, "bottom_inertia", "I_b"))
+
+    @classmethod
+    def from_data(cls, **overrides) -> Drillstring:
+        """The string of ``data/drillstring.toml``: drill pipe over collars; keywords override a design value."""
+        d = {k: p.value for k, p in design().items()}
+        unknown = set(overrides) - set(d)
+        if unknown:
+            raise TypeError(f"no design value {sorted(unknown)} in drillstring.toml; known: {sorted(d)}")
+        d.update(overrides)
+        steel = dict(shear_modulus=d["shear_modulus"], density=d["density"])
+        pipe = Section(d["pipe_length"], d["pipe_outer_diameter"], d["pipe_inner_diameter"], **steel)
+        collars = Section(d["collar_length"], d["collar_outer_diameter"], d["collar_inner_diameter"], **steel)
+        return cls(sections=(pipe, collars), bottom_inertia=d["bottom_inertia"])
+
+    @property
+    def length(self) -> pint.Quantity:
+        return result(sum(s.si.length for s in self.sections), "L_s")
+
+    def matrices_si(self, element_length: float = 10.0):
+        """The stiffness and consistent mass matrices (N m/rad, kg m^2) of the string with its top fixed, on
+        elements of at most ``element_length`` metres (each section's own count, at least 4)."""
+        if not element_length > 0:
+            raise ValueError(f"element_length = {element_length!r} m is outside the valid range (0, inf) m")
+        sizes, stiff, inert = [], [], []
+        for s in self.sections:
+            n = max(4, math.ceil(s.si.length / element_length))
+            h = s.si.length / n
+            sizes += [h] * n
+            stiff += [s.si.shear_modulus * s.si.polar_moment / h] * n
+            inert += [s.si.density * s.si.polar_moment * h / 6] * n
+        nodes = len(sizes) + 1
+        K, M = np.zeros((nodes, nodes)), np.zeros((nodes, nodes))
+        for e, (k, m) in enumerate(zip(stiff, inert, strict=True)):
+            K[e:e + 2, e:e + 2] += k * np.array([[1.0, -1.0], [-1.0, 1.0]])
+            M[e:e + 2, e:e + 2] += m * np.array([[2.0, 1.0], [1.0, 2.0]])
+        M[-1, -1] += self.bottom_inertia_si
+        return K[1:, 1:], M[1:, 1:]  # the top node held by the top drive
+
+    def natural_frequencies_si(self, count: int = 5, element_length: float = 10.0) -> np.ndarray:
+        """The lowest ``count`` torsional natural frequencies (Hz), the top held."""
+        n = quantities.count(count, "count", ", the number of modes")
+        K, M = self.matrices_si(element_length)
+        if n > K.shape[0]:
+            raise ValueError(f"count = {n} is outside the valid range [1, {K.shape[0]}] for elements of "
+                             f"{element_length} m: refine the elements")
+        w2 = eigh(K, M, eigvals_only=True, subset_by_index=[0, n - 1])
+        return np.sqrt(w2) / (2 * math.pi)
+
+    def natural_frequencies(self, count: int = 5, element_length=None) -> pint.Quantity:
+        """The lowest ``count`` torsional natural frequencies (Hz) of the string, its top held.
+
+        >>> from pmcalc import drillstring
+        >>> f = drillstring.Drillstring.from_data().natural_frequencies(3)
+        >>> [round(float(x), 3) for x in f.to("Hz").m]
+        [0.496, 1.501, 2.533]
+        """
+        h = 10.0 if element_length is None else float(arg(element_length, "element_length", "L_s"))
+        return result(self.natural_frequencies_si(count, h), "f_n")
+
+
+def uniform_frequencies_si(section: SectionSI, bottom_inertia: float, count: int = 5) -> np.ndarray:
+    """The exact torsional frequencies (Hz) of one uniform shaft held at the top with an inertia at the bottom:
+    the roots of (k L) tan(k L) = rho J_p L / I_b, omega = k c (Timoshenko and Young); for I_b = 0 the free end,
+    k L = (n - 1/2) pi."""
+    ratio = section.density * section.polar_moment * section.length / bottom_inertia if bottom_inertia > 0 \
+        else math.inf
+    roots = []
+    for n in range(count):
+        lo, hi = n * math.pi, (n + 0.5) * math.pi
+        if math.isinf(ratio):
+            roots.append(hi)
+            continue
+        roots.append(brentq(lambda x: x * math.sin(x) - ratio * math.cos(x), lo + 1e-12, hi - 1e-12, xtol=1e-14))
+    return np.array(roots) * section.wave_speed / (2 * math.pi * section.length)
