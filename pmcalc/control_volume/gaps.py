@@ -24,6 +24,10 @@ import sympy as sp
 from ..core.symbols import sym
 from ..equations import gap_flow as gf
 
+#: The transition of the narrow annulus on the laminar-equivalent Reynolds number Re*: laminar below the first,
+#: turbulent above the second (the band of Churchill's blend between its laminar and turbulent branches).
+TRANSITION = (2000.0, 4000.0)
+
 #: Below this Reynolds number the friction is laminar to 1e-10 and the gap law is solved in closed form.
 RE_LAMINAR = 500.0
 RE_TABLE_TOP = 2e6
@@ -129,11 +133,16 @@ class Gap:
         p = np.array([kx, kq, lam, K, u[0], u[1] - u[0], math.exp(u[0]), GAP_TABLE])
         return lambda dp: gap(p, 0, lr, sl, dp)
 
+    def transition_reynolds(self) -> tuple[float, float]:
+        """The gap's own Reynolds numbers (on D_h) at the ends of the transition band :data:`TRANSITION` of Re*."""
+        per = float(self.laminar_equivalent(1.0))
+        return TRANSITION[0] / per, TRANSITION[1] / per
+
     def laminar_equivalent(self, re):
         """Re* = 64 Re / (f_D Re)_lam, the Reynolds number the friction law reads (Jones 1976)."""
         return 64 * np.asarray(re, dtype=float) / _law_functions()[2](self.eccentricity)
 
 
 def regime(re_star: float) -> str:
-    """The flow regime at a laminar-equivalent Reynolds number: laminar below 2000, turbulent above 4000."""
-    return "laminar" if re_star < 2000 else ("turbulent" if re_star > 4000 else "transitional")
+    """The flow regime at a laminar-equivalent Reynolds number (:data:`TRANSITION`)."""
+    return "laminar" if re_star < TRANSITION[0] else ("turbulent" if re_star > TRANSITION[1] else "transitional")

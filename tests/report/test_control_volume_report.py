@@ -59,3 +59,16 @@ def test_explorer_resolves_and_reports_bad_input():
     assert ex.result.volumetric_efficiency < cold - 0.05  # the water thins about tenfold: leakage grows
     assert "turbulent" in ex._html()
     assert "mean torque" in ex.summary()
+
+
+def test_the_gap_regime_figure_draws_the_study(solved):
+    model, _ = solved
+    study = cvm.gap_study(model, Q_([20, 300], "degC"), N, PS, PE)
+    band = model.gaps()["piston"].transition_reynolds()
+    assert band == pytest.approx((3000.0, 6000.0))  # Re* = 2/3 Re for the concentric gap
+    fig = cf.draw_gap_regimes(study, band)
+    ax1, ax2 = fig.axes
+    lines = ax1.get_lines()
+    assert list(lines[0].get_ydata()) == pytest.approx([r["piston_reynolds"] for r in study])
+    assert list(lines[3].get_ydata()) == pytest.approx([r["laminar_gland_reynolds"] for r in study])
+    assert list(ax2.get_lines()[1].get_ydata()) == pytest.approx([r["laminar_leakage"].to("gpm").m for r in study])

@@ -173,3 +173,29 @@ def performance_table(maps: dict):
                                 "mechanical": _eff(mp["mechanical_efficiency"][i, j], 3),
                                 "overall": _eff(mp["efficiency"][i, j], 3)})
     return markdown(pd.DataFrame(records), "Performance of the axial motor", index=False)
+
+
+def draw_gap_regimes(study: list[dict], transition: tuple[float, float], fig=None):
+    """The gaps' largest Reynolds numbers against temperature with the all-regime and the laminar law, the
+    transition band (on the gap's own Reynolds number), and the motor's leakage with either law: rows of
+    :func:`pmcalc.control_volume.gap_study`."""
+    fig = fig or plt.figure(figsize=(12, 4.5))
+    ax1, ax2 = fig.subplots(1, 2)
+    T = [r["temperature"].to("degC").m for r in study]
+    ax1.axhspan(*transition, color="0.85", label="transition band")
+    for key, colour in (("piston", "C0"), ("gland", "C1")):
+        ax1.plot(T, [r[f"{key}_reynolds"] for r in study], "o-", color=colour, label=f"{key}, all regimes")
+        ax1.plot(T, [r[f"laminar_{key}_reynolds"] for r in study], "s--", color=colour, label=f"{key}, laminar law")
+    ax1.set_yscale("log")
+    ax1.set_xlabel("water temperature (C)")
+    ax1.set_ylabel("largest gap Reynolds number over the cycle, Re")
+    ax1.legend(fontsize=8)
+    ax1.grid(True, which="both", alpha=0.3)
+    ax2.plot(T, [r["leakage"].to("gpm").m for r in study], "o-", color="C2", label="all regimes")
+    ax2.plot(T, [r["laminar_leakage"].to("gpm").m for r in study], "s--", color="C3", label="laminar law")
+    ax2.set_xlabel("water temperature (C)")
+    ax2.set_ylabel("mean leakage of the motor (gpm)")
+    ax2.legend()
+    ax2.grid(True, alpha=0.3)
+    fig.tight_layout()
+    return fig
