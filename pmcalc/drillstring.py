@@ -31,8 +31,9 @@ from scipy.optimize import brentq
 from .core import quantities
 from .core.data import Parameter, load_parameters
 from .core.quantities import arg, result
+from .core.units import Q_
 
-__all__ = ["Drillstring", "Section", "design", "uniform_frequencies_si"]
+__all__ = ["Drillstring", "Section", "design", "resonances", "resonances_si", "uniform_frequencies_si"]
 
 
 @cache
@@ -170,3 +171,34 @@ def uniform_frequencies_si(section: SectionSI, bottom_inertia: float, count: int
             continue
         roots.append(brentq(lambda x: x * math.sin(x) - ratio * math.cos(x), lo + 1e-12, hi - 1e-12, xtol=1e-14))
     return np.array(roots) * section.wave_speed / (2 * math.pi * section.length)
+
+
+def resonances_si(frequencies, orders, low: float, high: float) -> list[tuple[int, int, float]]:
+    """Where an excitation order of the motor meets a natural frequency of the string within a range of motor
+    speeds (the Campbell diagram's crossings): (mode number from 1, order, motor speed in rev/s) for every
+    order x speed = frequency with low <= speed <= high (rev/s, the rotor relative to its housing)."""
+    if not 0 <= low <= high:
+        raise ValueError(f"speeds [{low!r}, {high!r}] rev/s are outside the valid range: 0 <= low <= high")
+    out = []
+    for order in orders:
+        order = quantities.count(order, "order", ", an excitation order per revolution")
+        for mode, f in enumerate(np.asarray(frequencies, dtype=float), start=1):
+            speed = f / order
+            if low <= speed <= high:
+                out.append((mode, order, speed))
+    return sorted(out, key=lambda r: r[2])
+
+
+def resonances(string: Drillstring, orders, speeds, count: int = 60, element_length=None):
+    """The Campbell crossings of ``orders`` with the string's lowest ``count`` modes for motor speeds in
+    ``speeds`` = (low, high) (rpm): a list of (mode, order, motor speed in rpm, frequency in Hz).
+
+    >>> from pmcalc import Q_, drillstring
+    >>> hits = drillstring.resonances(drillstring.Drillstring.from_data(), [12], Q_([1, 20], "rpm"), count=3)
+    >>> [(mode, order, round(float(n.m), 2)) for mode, order, n, f in hits]
+    [(1, 12, 2.48), (2, 12, 7.5), (3, 12, 12.67)]
+    """
+    low, high = (float(x) for x in np.asarray(quantities.speed(speeds, "speeds")) / (2 * math.pi))
+    f = string.natural_frequencies(count, element_length).to("Hz").m
+    return [(mode, order, Q_(n * 60, "rpm"), Q_(n * order, "Hz")) for mode, order, n in
+            resonances_si(f, orders, low, high)]

@@ -235,3 +235,13 @@ def test_the_valve_study_varies_one_value_at_a_time(model):
     assert study["port_area"][0].mean_torque.m == pytest.approx(design.mean_torque.m, rel=1e-9)
     assert study["port_area"][1].mean_torque > design.mean_torque  # larger ports throttle less
     assert study["valve_overlap"][0].max_cavity_volume.m > 0.01  # the underlap cavitates
+
+
+@pytest.mark.parametrize("modules, order", [(1, 4), (3, 12), (6, 24)])
+def test_the_torque_ripple_is_at_twice_the_harmonics_times_the_modules(modules, order):
+    run = MotorModel.from_data(modules=modules).simulate(N, PS, PE)
+    orders, amplitudes = run.torque_orders(3)
+    assert orders[0] == order and set(orders[1:]) <= {2 * order, 3 * order}
+    # the ripple falls as the modules multiply; its peak-to-peak is at least twice the first harmonic's amplitude
+    t = run.torque.to("ft*lbf").m
+    assert t.max() - t.min() >= 2 * amplitudes[0].m * 0.99

@@ -64,3 +64,13 @@ def test_bad_input_names_the_parameter():
         ds.Drillstring.from_data().natural_frequencies_si(0)
     with pytest.raises(ValueError, match="element_length = 0"):
         ds.Drillstring.from_data().natural_frequencies_si(1, 0.0)
+
+
+def test_resonances_are_where_order_times_speed_meets_a_mode():
+    hits = ds.resonances_si([1.0, 3.0, 5.0], [2, 4], low=0.4, high=2.0)
+    # order 2: 1 Hz at 0.5 rev/s, 3 Hz at 1.5 rev/s; order 4: 3 Hz at 0.75, 5 Hz at 1.25 (1 Hz at 0.25: below)
+    assert hits == [(1, 2, 0.5), (2, 4, 0.75), (3, 4, 1.25), (2, 2, 1.5)]
+    with pytest.raises(ValueError, match="order = 0 is outside the valid range"):
+        ds.resonances_si([1.0], [0], 0.0, 1.0)
+    with pytest.raises(ValueError, match="speeds \\[2.0, 1.0\\] rev/s are outside the valid range"):
+        ds.resonances_si([1.0], [1], 2.0, 1.0)

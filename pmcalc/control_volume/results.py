@@ -104,6 +104,20 @@ class Run:
         """Shaft over hydraulic power in (0, 1], else None (braking)."""
         return _in_unit_interval(self.shaft_power / self.hydraulic_power)
 
+    def torque_orders(self, count: int = 4):
+        """The rotor torque's largest harmonics over a revolution: (orders, amplitudes in ft*lbf), largest first,
+        the mean left out. The torque repeats every half-period of a module and its modules are phased by
+        beta / modules, so the ripple's orders are multiples of 2 m x modules (m the cam harmonics): what
+        excites the string at order x the motor's speed relative to its housing."""
+        deg = self.theta.to("deg").m
+        step = np.diff(deg)
+        if not (abs(deg[0]) < 1e-9 and abs(deg[-1] - 360) < 1e-9 and np.allclose(step, step[0])):
+            raise ValueError("torque_orders needs the run's uniform grid over one revolution (simulate's points)")
+        torque = self.torque.to("ft*lbf").m[:-1]  # one revolution, the end point left out
+        amplitude = 2 * np.abs(np.fft.rfft(torque)) / torque.size
+        top = np.argsort(amplitude[1:])[::-1][:count] + 1
+        return top, Q_(amplitude[top], "ft*lbf")
+
     @property
     def energy_balance(self) -> float:
         """(hydraulic in - shaft - losses - compression) / hydraulic in, the compression by parts from the
