@@ -27,7 +27,6 @@ LAYOUT = ("law", "S", "m", "A", "V0", "period", "A_max", "r0", "r1", "rr", "t0",
           "P_e", "omega", "drag", "K0", "K1", "p_v", "x_g0", "n_g", "K_c", "floor",
           "p_kx", "p_kq", "p_lam", "p_K", "p_u0", "p_h", "p_xlow", "p_mode",
           "g_kx", "g_kq", "g_lam", "g_K", "g_u0", "g_h", "g_xlow", "g_mode")
-_I = {name: i for i, name in enumerate(LAYOUT)}
 LAWS = ("harmonic", "cycloidal", "polynomial345")
 GAP_TABLE, GAP_LAMINAR, GAP_SHUT = 0.0, 1.0, 2.0
 

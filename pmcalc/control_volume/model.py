@@ -27,11 +27,10 @@ from ..core.data import Parameter, load_parameters
 from ..core.quantities import arg, count, number, speed
 from ..core.symbols import sym
 from ..core.units import Q_, sigfig
-from ..equations import control_volume as cv
 from ..equations import get
 from ..fluid import water_si
 from ..kinematics import cam
-from . import solver
+from . import codegen, solver
 from .gaps import Gap
 from .ports import PortTiming
 from .stiffness import ChamberFluid, liner_stiffness_si
@@ -45,17 +44,11 @@ def design() -> dict[str, Parameter]:
 
 @cache
 def _orifice():
-    """The signed, regularised orifice of eq. (25) and its slope d Q / d dp, lambdified (math, numpy)."""
-    dp = sp.Symbol("dp", real=True)
-    k, p_cr = sp.symbols("k p_cr", positive=True)  # k = C_d A_0 sqrt(2/rho)
-    rel = cv.smooth_orifice().rhs
-    q = rel.subs({sym("P_b") - sym("P"): dp}).subs({sym("P_b"): dp + sym("P")})
-    q = sp.simplify(q.subs({sym("C_d") * sym("A_0") * sp.sqrt(2 / sym("rho")): k}))
-    q = sp.simplify(q.subs({sym("C_d"): k * sp.sqrt(sym("rho") / 2) / sym("A_0")})).subs(sym("p_cr"), p_cr)
-    if sp.simplify(q - k * dp / (dp**2 + p_cr**2) ** sp.Rational(1, 4)) != 0:
-        raise RuntimeError(f"orifice: {q}")
-    return (sp.lambdify([k, dp, p_cr], q, "math"), sp.lambdify([k, dp, p_cr], sp.diff(q, dp), "math"),
-            sp.lambdify([k, dp, p_cr], q, "numpy"))
+    """The signed, regularised orifice of eq. (25) in k = C_d A_0 sqrt(2/rho) and its slope d Q / d dp, lambdified
+    (math, numpy) from the form the compiled kernels are printed from (:func:`.codegen.orifice`)."""
+    args, q = codegen.orifice()
+    return (sp.lambdify(args, q, "math"), sp.lambdify(args, sp.diff(q, args[1]), "math"),
+            sp.lambdify(args, q, "numpy"))
 
 
 @cache
@@ -406,14 +399,6 @@ class MotorModel:
                     q_gA=gaps["gland"].flow_si(P_A - op.P_e, op.rho, op.mu),
                     q_gB=gaps["gland"].flow_si(P_B - op.P_e, op.rho, op.mu))
 
-    def rhs_si(self, th, P, op: OperatingPoint):
-        """dP/dtheta of both chambers (Pa/rad) at rotor angle th, chamber pressures P = (P_A, P_B)."""
-        return np.array(self.system_si(op)[0](float(th), P), dtype=float)
-
-    def jacobian_si(self, th, P, op: OperatingPoint):
-        """The Jacobian of :meth:`rhs_si` with respect to (P_A, P_B), by the chain rule through eq. (24)."""
-        return np.array(self.system_si(op)[1](float(th), P), dtype=float)
-
     def _quasi_steady_si(self, op: OperatingPoint, th: float) -> np.ndarray:
         """Chamber pressures (Pa) at angle th of the rise if each chamber passed its volume rate through its open
         port by eq. (25) alone: A below the supply, B above the exhaust. A start close to the cycle's own."""
@@ -479,14 +464,13 @@ class MotorModel:
         t0 = time.perf_counter()
         y0 = None if start is None else start.start_state_si
         cold = lambda th: self._quasi_steady_si(op, th)  # noqa: E731
+        atol = 1e-9 * op.dp
         if engine == "compiled":
-            p, tabs = self.compiled_si(op)
-            sol, periods, change = solver.periodic_compiled(p, tabs, self.period_si() / 2, op.dp, cold, rtol,
-                                                            periodic_tol, max_periods, y0, upper=P_s + 10 * op.dp)
+            integrate = solver.compiled_integrator(*self.compiled_si(op), rtol, atol)
         else:
-            rhs, jac = self.system_si(op)
-            sol, periods, change = solver.periodic(rhs, jac, self.period_si() / 2, op.dp, cold, rtol, periodic_tol,
-                                                   max_periods, y0, upper=P_s + 10 * op.dp)
+            integrate = solver.scipy_integrator(*self.system_si(op), rtol, atol)
+        sol, periods, change = solver.periodic(integrate, self.period_si() / 2, op.dp, cold, periodic_tol, max_periods,
+                                               y0, upper=P_s + 10 * op.dp)
         run = evaluate(self, op, sol, panels, points)
         run = replace(run, periods=periods, cycle_change=change, converged=True,
                       solve_seconds=time.perf_counter() - t0, start_state_si=tuple(sol.sol(np.array([0.0]))[:, 0]))

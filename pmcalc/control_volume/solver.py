@@ -77,64 +77,58 @@ class FullPeriod:
         return np.where(first, a, a[::-1])
 
 
-def periodic(rhs, jac, beta: float, dp: float, cold_start, rtol: float, periodic_tol: float, max_periods: int,
-             y0=None, upper: float = math.inf):
+def periodic(integrate, beta: float, dp: float, cold_start, periodic_tol: float, max_periods: int, y0=None,
+             upper: float = math.inf):
     """Integrate half-periods of length ``beta`` until the swapped end state equals the start.
 
-    ``cold_start(theta)`` gives the quasi-steady chamber pressures at angle theta, from which the last
-    ``COLD_START_TAIL`` of a half-period is integrated to find the start (the open ports wipe out the
-    chambers' memory within a few degrees, so this lands on the periodic state to the tolerance); ``y0`` is
-    a warm start instead. Returns (solution over a period, periods taken, last cycle-to-cycle change).
+    ``integrate(t0, t1, y, dense)`` integrates the chamber pressures from ``y`` and returns (success, end state,
+    the dense solution over [t0, t1] when ``dense``, a message): :func:`scipy_integrator` or
+    :func:`compiled_integrator`. ``cold_start(theta)`` gives the quasi-steady chamber pressures at angle theta,
+    from which the last ``COLD_START_TAIL`` of a half-period is integrated to find the start (the open ports
+    wipe out the chambers' memory within a few degrees, so this lands on the periodic state to the tolerance);
+    ``y0`` is a warm start instead. Returns (solution over a period, periods taken, last cycle-to-cycle change).
     """
-    atol = 1e-9 * dp
     if y0 is not None:
         y = np.clip(np.asarray(y0, dtype=float), 1.0, upper)
     else:
         th0 = (1 - COLD_START_TAIL) * beta
-        warm_up = solve_ivp(rhs, (th0, beta), cold_start(th0), method=INTEGRATOR, jac=jac, rtol=rtol, atol=atol)
-        y = warm_up.y[::-1, -1] if warm_up.success else cold_start(0.0)
+        ok, end, _, _ = integrate(th0, beta, np.asarray(cold_start(th0), dtype=float), False)
+        y = end[::-1].copy() if ok else np.asarray(cold_start(0.0), dtype=float)
     change = math.inf
     for k in range(1, 2 * max_periods + 1):
-        sol = solve_ivp(rhs, (0.0, beta), y, method=INTEGRATOR, jac=jac, rtol=rtol, atol=atol, dense_output=True)
-        if not sol.success:
-            raise SolverError(f"the chamber pressures could not be integrated ({sol.message}); check "
-                              "port_area, dead_volume and the pressures")
-        end = sol.y[::-1, -1]  # swapped: the start of the next half-period
-        change = float(np.max(np.abs(end - y)) / dp)
-        y = end
-        if change < periodic_tol:
-            return FullPeriod(sol.sol, beta), (k + 1) // 2, change
-    raise SolverError(f"no periodic steady state after {max_periods} periods: the chamber pressures still "
-                      f"changed by {sigfig(change, 3)} of the differential pressure over the last half "
-                      f"(tolerance {periodic_tol}); check port_area, valve timing and rtol")
-
-
-def periodic_compiled(p, tabs, beta: float, dp: float, cold_start, rtol: float, periodic_tol: float,
-                      max_periods: int, y0=None, upper: float = math.inf, max_steps: int = 20000):
-    """:func:`periodic` with the compiled right-hand side and integrator (:mod:`.compiled`): the same search,
-    the same method, without Python in the inner loop."""
-    from .compiled import Dense, integrate
-
-    atol = 1e-9 * dp
-    if y0 is not None:
-        y = np.clip(np.asarray(y0, dtype=float), 1.0, upper)
-    else:
-        th0 = (1 - COLD_START_TAIL) * beta
-        ok, n, ts, ys, _, _ = integrate(th0, beta, np.asarray(cold_start(th0), dtype=float), rtol, atol, p, tabs,
-                                        max_steps)
-        y = ys[n, ::-1].copy() if ok else np.asarray(cold_start(0.0), dtype=float)
-    change = math.inf
-    for k in range(1, 2 * max_periods + 1):
-        ok, n, ts, ys, Qs, _ = integrate(0.0, beta, y, rtol, atol, p, tabs, max_steps)
+        ok, end, half, message = integrate(0.0, beta, y, True)
         if not ok:
-            raise SolverError(f"the chamber pressures could not be integrated (the step size fell below its "
-                              f"limit or {max_steps} steps did not reach the half-period); check port_area, "
+            raise SolverError(f"the chamber pressures could not be integrated ({message}); check port_area, "
                               "dead_volume and the pressures")
-        end = ys[n, ::-1].copy()
+        end = end[::-1].copy()  # swapped: the start of the next half-period
         change = float(np.max(np.abs(end - y)) / dp)
         y = end
         if change < periodic_tol:
-            return FullPeriod(Dense(ts[:n + 1].copy(), ys[:n + 1].copy(), Qs[:n].copy()), beta), (k + 1) // 2, change
+            return FullPeriod(half, beta), (k + 1) // 2, change
     raise SolverError(f"no periodic steady state after {max_periods} periods: the chamber pressures still "
                       f"changed by {sigfig(change, 3)} of the differential pressure over the last half "
                       f"(tolerance {periodic_tol}); check port_area, valve timing and rtol")
+
+
+def scipy_integrator(rhs, jac, rtol: float, atol: float):
+    """The integrate step of :func:`periodic` through ``solve_ivp`` with ``INTEGRATOR`` (Python right-hand side)."""
+
+    def integrate(t0, t1, y, dense):
+        sol = solve_ivp(rhs, (t0, t1), y, method=INTEGRATOR, jac=jac, rtol=rtol, atol=atol, dense_output=dense)
+        return sol.success, sol.y[:, -1], (sol.sol if dense else None), sol.message
+
+    return integrate
+
+
+def compiled_integrator(p, tabs, rtol: float, atol: float, max_steps: int = 20000):
+    """The integrate step of :func:`periodic` through the compiled Radau IIA (:mod:`.compiled`)."""
+    from . import compiled
+
+    def integrate(t0, t1, y, dense):
+        ok, n, ts, ys, Qs, _ = compiled.integrate(t0, t1, y, rtol, atol, p, tabs, max_steps)
+        half = compiled.Dense(ts[:n + 1].copy(), ys[:n + 1].copy(), Qs[:n].copy()) if dense and ok else None
+        message = "" if ok else (f"the step size fell below its limit or {max_steps} steps did not reach the "
+                                 "half-period")
+        return ok, ys[n].copy(), half, message
+
+    return integrate

@@ -21,19 +21,17 @@ import sympy as sp
 
 from ..core.symbols import sym
 from ..equations import chamber_fluid as cf
+from . import codegen
 
 #: Trial pressures below p_v + FLOOR (P_e - p_v) are clipped there (a fraction of the exhaust's margin).
 FLOOR = 1e-9
 _GAUSS = np.polynomial.legendre.leggauss(24)
-_ARGS = ("P", "K_0", "K_1", "P_e", "p_v", "x_g0", "n_g", "K_c")
 
 
 @cache
 def _functions():
     """beta_e(P), d beta_e/dP, the cavity's volume fraction and ln(v_m/v_0), lambdified (math and numpy)."""
-    args = [sym(k) for k in _ARGS]
-    beta_m = cf.mixture_modulus().rhs.subs(sym("v_0"), 1)
-    beta_e = cf.effective_modulus().rhs.subs(sym("beta_m"), beta_m)
+    args, beta_e = codegen.effective_modulus()  # the form the compiled kernels are printed from
     v_m = cf.mixture_volume().rhs.subs(sym("v_0"), 1)
     gas = cf.gas_fraction().rhs
     fraction = gas / v_m  # V_g / V: the cavity's share of the chamber
