@@ -5,15 +5,17 @@ Where it is missing the tests skip and say so, except when `PMCALC_REQUIRE_BROWS
 then a missing browser is a failure, so CI cannot go green by skipping them.
 """
 
-import functools
-import http.server
 import os
 import shutil
-import threading
+import sys
 from contextlib import contextmanager
+from pathlib import Path
 from urllib.parse import urlsplit
 
 import pytest
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tools"))
+from serving import serve as _serve  # noqa: E402  (tools/serving.py: the PDF printer serves the book the same way)
 
 CHROMIUM = os.environ.get("PMCALC_CHROMIUM", "/usr/bin/chromium")
 # As root and on a closed network: no sandbox, and none of Chromium's own background connections
@@ -48,23 +50,11 @@ def chromium():
             browser.close()
 
 
-class _Quiet(http.server.SimpleHTTPRequestHandler):
-    def log_message(self, *args):
-        pass
-
-
 @contextmanager
 def serve(directory):
-    """Serve a folder on 127.0.0.1 (a free port) in a thread; yields the base URL."""
-    handler = functools.partial(_Quiet, directory=str(directory))
-    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
-    thread = threading.Thread(target=server.serve_forever, daemon=True)
-    thread.start()
-    try:
-        yield f"http://127.0.0.1:{server.server_port}/"
-    finally:
-        server.shutdown()
-        server.server_close()
+    """Serve a folder on 127.0.0.1 (a free port) in a thread; yields the base URL, with its final slash."""
+    with _serve(directory) as base:
+        yield base + "/"
 
 
 def is_local(url: str) -> bool:

@@ -16,24 +16,21 @@ their sections. ``pdftoppm`` (Debian's poppler-utils), where installed, renders 
 from __future__ import annotations
 
 import datetime as dt
-import functools
 import html
-import http.server
 import os
 import re
 import shutil
 import subprocess
 import sys
 import tempfile
-import threading
 import time
-from contextlib import contextmanager
 from pathlib import Path
 from urllib.parse import urljoin, urlsplit
 
 import yaml
 from bs4 import BeautifulSoup
 from pypdf import PdfReader, PdfWriter
+from serving import serve  # tools/serving.py, beside this script
 
 ROOT = Path(__file__).resolve().parents[1]
 CHROMIUM = os.environ.get("PMCALC_CHROMIUM", "/usr/bin/chromium")
@@ -182,24 +179,6 @@ def title_page(site: str = "/html/") -> str:
 <div class="meta">{html.escape(config.get('author', ''))}<br>Built {built} from commit
 <code>{html.escape(_commit())}</code><br>Printed from the HTML report by headless Chromium (<code>make pdf</code>)</div>
 </div></body></html>"""
-
-
-class _Quiet(http.server.SimpleHTTPRequestHandler):
-    def log_message(self, *args):
-        pass
-
-
-@contextmanager
-def serve(directory: Path):
-    handler = functools.partial(_Quiet, directory=str(directory))
-    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
-    thread = threading.Thread(target=server.serve_forever, daemon=True)
-    thread.start()
-    try:
-        yield f"http://127.0.0.1:{server.server_port}"
-    finally:
-        server.shutdown()
-        server.server_close()
 
 
 READY = """async () => {
