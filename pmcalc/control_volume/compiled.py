@@ -73,6 +73,15 @@ def opening(phi, start, end, ramp, period):
 
 
 @njit(cache=True)
+def openings(phi, start, end, ramp, period):
+    """:func:`opening` at every angle of ``phi`` (the evaluation's arrays)."""
+    out = np.empty(phi.shape[0])
+    for i in range(phi.shape[0]):
+        out[i] = opening(phi[i], start, end, ramp, period)
+    return out
+
+
+@njit(cache=True)
 def gap(p, o, lr, sl, dp):
     """(Q, dQ/d dp) of a gap whose constants start at p[o] (kx, kq, lam, K, u0, h, x_low, mode)."""
     mode = p[o + 7]
@@ -101,6 +110,15 @@ def gap(p, o, lr, sl, dp):
         dre = re * dly / X
     q = kq * re
     return (q if dp >= 0 else -q), kq * dre * kx
+
+
+@njit(cache=True)
+def gap_flows(p, lr, sl, dp):
+    """:func:`gap` at every pressure difference of ``dp`` (the evaluation's arrays): the flows alone."""
+    out = np.empty(dp.shape[0])
+    for i in range(dp.shape[0]):
+        out[i] = gap(p, 0, lr, sl, dp[i])[0]
+    return out
 
 
 @njit(cache=True)

@@ -89,48 +89,46 @@ class Gap:
         lam = _law_functions()[2](self.eccentricity) * ratio  # (f Re)_lam L / D_h
         return 2 * rho * Dh**2 / mu**2, self.width * mu / (2 * rho), lam, ratio
 
-    def reynolds_si(self, dp, rho: float, mu: float):
-        """|Re| of the pressure flow at pressure differences ``dp`` (Pa; arrays)."""
+    def packed(self, rho: float, mu: float):
+        """(constants, ln Re table, its slopes) of the compiled gap flow (:func:`.compiled.gap`): the constants in
+        its order kx, kq, lam, K, u0, h, x_low, mode."""
+        from .compiled import GAP_LAMINAR, GAP_SHUT, GAP_TABLE
+
         if self.clearance == 0:
-            return np.zeros_like(np.asarray(dp, dtype=float))
-        kx, _, lam, ratio = self.constants(rho, mu)
-        X = kx * np.abs(np.asarray(dp, dtype=float))
+            return np.array([1.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, GAP_SHUT]), np.zeros(2), np.zeros(2)
+        kx, kq, lam, ratio = self.constants(rho, mu)
         K = self.loss_coefficient
-        low = (2 * X / (lam + np.sqrt(lam**2 + 4 * K * X)))  # K Re^2 + lam Re = X, the stable root
         if self.law == "laminar":
-            return X / lam
+            empty = np.zeros(2)
+            return np.array([kx, kq, lam, K, 0.0, 1.0, 0.0, GAP_LAMINAR]), empty, empty
         u, lr, sl = table(ratio, K, self.eccentricity)
-        h = u[1] - u[0]
-        s = (np.log(np.maximum(X, 1e-300)) - u[0]) / h
-        i = np.clip(s.astype(int), 0, len(u) - 2)
-        t = np.clip(s - i, 0.0, 1.0)
-        t2, t3 = t * t, t * t * t
-        ly = ((2 * t3 - 3 * t2 + 1) * lr[i] + (t3 - 2 * t2 + t) * sl[i] * h + (-2 * t3 + 3 * t2) * lr[i + 1]
-              + (t3 - t2) * sl[i + 1] * h)  # the cubic Hermite of the solver's scalar form
-        return np.where(X <= math.exp(u[0]), low, np.exp(ly))
+        return np.array([kx, kq, lam, K, u[0], u[1] - u[0], math.exp(u[0]), GAP_TABLE]), lr, sl
 
     def flow_si(self, dp, rho: float, mu: float):
-        """Q_l (m**3/s) from the higher pressure, at pressure differences ``dp`` (Pa; arrays)."""
+        """Q_l (m**3/s) from the higher pressure, at pressure differences ``dp`` (Pa; arrays): the compiled
+        solver's own :func:`.compiled.gap` at each."""
+        from .compiled import gap_flows
+
         dp = np.asarray(dp, dtype=float)
         if self.clearance == 0:
             return np.zeros_like(dp)
-        _, kq, _, _ = self.constants(rho, mu)
-        return np.sign(dp) * kq * self.reynolds_si(dp, rho, mu)
+        p, lr, sl = self.packed(rho, mu)
+        return gap_flows(p, lr, sl, np.ascontiguousarray(dp.ravel())).reshape(dp.shape)
+
+    def reynolds_si(self, dp, rho: float, mu: float):
+        """|Re| of the pressure flow at pressure differences ``dp`` (Pa; arrays): |Q_l| 2 rho / (W_g mu)."""
+        if self.clearance == 0:
+            return np.zeros_like(np.asarray(dp, dtype=float))
+        return np.abs(self.flow_si(dp, rho, mu)) / self.constants(rho, mu)[1]
 
     def scalar(self, rho: float, mu: float):
         """``f(dp) -> (Q_l, dQ_l/d dp)`` for one pressure difference (the Python right-hand side's inner loop):
         the compiled solver's :func:`.compiled.gap` on this gap's constants."""
+        from .compiled import gap
+
         if self.clearance == 0:
             return lambda dp: (0.0, 0.0)
-        kx, kq, lam, ratio = self.constants(rho, mu)
-        K = self.loss_coefficient
-        if self.law == "laminar":
-            g = kq * kx / lam
-            return lambda dp: (g * dp, g)
-        from .compiled import GAP_TABLE, gap  # the compiled solver's own gap flow, one definition for both paths
-
-        u, lr, sl = table(ratio, K, self.eccentricity)
-        p = np.array([kx, kq, lam, K, u[0], u[1] - u[0], math.exp(u[0]), GAP_TABLE])
+        p, lr, sl = self.packed(rho, mu)
         return lambda dp: gap(p, 0, lr, sl, dp)
 
     def transition_reynolds(self) -> tuple[float, float]:

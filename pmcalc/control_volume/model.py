@@ -352,7 +352,6 @@ class MotorModel:
         """The parameter array and gap tables of the compiled right-hand side (:mod:`.compiled`): the same
         values :meth:`system_si` binds, in the layout :data:`.compiled.LAYOUT` defines."""
         from . import compiled
-        from .gaps import table
 
         si, ports = self.si, self.ports
         (r0, r1), (t0, t1) = ports.windows()
@@ -367,21 +366,10 @@ class MotorModel:
                       K_c=op.fluid.K_c, floor=op.fluid.floor)
         tabs = []
         for prefix, gap in (("p_", gaps["piston"]), ("g_", gaps["gland"])):
-            if gap.clearance == 0:
-                mode, consts, tab = compiled.GAP_SHUT, (1.0, 0.0, 1.0, 0.0), (np.zeros(2), np.zeros(1), np.zeros(2))
-            else:
-                kx, kq, lam, ratio = gap.constants(op.rho, op.mu)
-                consts = (kx, kq, lam, gap.loss_coefficient)
-                mode = compiled.GAP_LAMINAR if gap.law == "laminar" else compiled.GAP_TABLE
-                tab = table(ratio, gap.loss_coefficient, gap.eccentricity) if mode == compiled.GAP_TABLE else (
-                    np.zeros(2), np.zeros(2), np.zeros(2))
-            u, lr, sl = tab
-            values.update({prefix + "kx": consts[0], prefix + "kq": consts[1], prefix + "lam": consts[2],
-                           prefix + "K": consts[3], prefix + "u0": u[0], prefix + "h": (u[1] - u[0]) if len(u) > 1
-                           else 1.0, prefix + "xlow": math.exp(u[0]) if mode == compiled.GAP_TABLE else 0.0,
-                           prefix + "mode": mode})
-            tabs += [np.ascontiguousarray(lr, dtype=float), np.ascontiguousarray(sl if len(sl) == len(lr) else
-                                                                                  np.zeros_like(lr), dtype=float)]
+            constants, lr, sl = gap.packed(op.rho, op.mu)  # the gap's own packing, in compiled.gap's order
+            values.update(zip((prefix + k for k in ("kx", "kq", "lam", "K", "u0", "h", "xlow", "mode")), constants,
+                              strict=True))
+            tabs += [np.ascontiguousarray(lr, dtype=float), np.ascontiguousarray(sl, dtype=float)]
         return compiled.pack(values), tuple(tabs)
 
     def flows_si(self, op: OperatingPoint, th, P_A, P_B) -> dict:

@@ -42,16 +42,13 @@ class PortTiming:
         return min(self.ramp, 0.5 * (end - start))
 
     def opening(self, phi, start: float, end: float) -> np.ndarray:
-        """A port's opening (0..1) on [start, end] of the periodic angle ``phi`` (arrays)."""
+        """A port's opening (0..1) on [start, end] of the periodic angle ``phi`` (arrays): the compiled solver's
+        own window, :func:`.compiled.opening`, at each angle."""
+        from .compiled import openings
+
         phi = np.asarray(phi, dtype=float)
-        out = np.zeros_like(phi)
-        ramp = self.window_ramp(start, end)
-        for k in (-1.0, 0.0, 1.0):
-            p = phi + k * self.period
-            up = np.clip((p - start) / ramp, 0.0, 1.0)
-            down = np.clip((end - p) / ramp, 0.0, 1.0)
-            out = out + np.minimum(up * up * (3 - 2 * up), down * down * (3 - 2 * down))
-        return np.clip(out, 0.0, 1.0)
+        out = openings(np.ascontiguousarray(phi.ravel()), start, end, self.window_ramp(start, end), self.period)
+        return out.reshape(phi.shape)
 
     def areas(self, th):
         """Open areas (m**2) of the ports supply-A, exhaust-A, supply-B, exhaust-B at rotor angles ``th``."""
