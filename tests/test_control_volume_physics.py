@@ -245,3 +245,19 @@ def test_the_torque_ripple_is_at_twice_the_harmonics_times_the_modules(modules, 
     # the ripple falls as the modules multiply; its peak-to-peak is at least twice the first harmonic's amplitude
     t = run.torque.to("ft*lbf").m
     assert t.max() - t.min() >= 2 * amplitudes[0].m * 0.99
+
+
+def test_the_ports_jets_stay_incompressible_where_the_report_runs(model):
+    # eq. (25) takes the water incompressible: the jets' Mach number at the report's points, from 100 to 300 rpm and
+    # 300 to 900 psi at 20 C and 300 C (chapter 4's maps), stays below 0.3
+    from pmcalc.control_volume import operating_map
+    from pmcalc.control_volume.results import PORT_MACH_LIMIT
+
+    run = model.simulate(N, PS, PE)
+    w = water_si(293.15, 0.5 * (PS + PE).to("Pa").m)
+    whole = math.sqrt(2 * (PS - PE).to("Pa").m / w.density) / w.speed_of_sound  # the whole differential on a port
+    assert 0.5 * whole < run.port_mach <= whole
+    for t in (Q_(20, "degC"), HOT):
+        grid = operating_map(model.with_(temperature=t, port_area=Q_(1.0, "in**2")), [100.0, 300.0],
+                             PE + Q_([300, 900], "psi"), PE)
+        assert np.all(grid["port_mach"] < PORT_MACH_LIMIT), grid["port_mach"]

@@ -93,6 +93,7 @@ class OperatingPoint:
     vapour_pressure: float
     fluid: ChamberFluid  # the chamber's stiffness at its own pressure
     mean_bulk_modulus: float  # beta_e at the mean pressure (reported; the old model's constant modulus)
+    sound_speed: float  # in the liquid at the mean pressure: the ports' jets are incompressible while far below it
 
     @property
     def dp(self) -> float:
@@ -300,7 +301,8 @@ class MotorModel:
                              K_c=si.K_c)
         return OperatingPoint(omega=omega, P_s=P_s, P_e=P_e, rho=mean.density, mu=mean.viscosity,
                               vapour_pressure=lo.vapour_pressure, fluid=fluid,
-                              mean_bulk_modulus=float(fluid.beta_si(0.5 * (P_s + P_e))))
+                              mean_bulk_modulus=float(fluid.beta_si(0.5 * (P_s + P_e))),
+                              sound_speed=mean.speed_of_sound)
 
     def system_si(self, op: OperatingPoint):
         """The right-hand side and Jacobian of eq. (24) for both chambers as fast scalar functions

@@ -21,6 +21,10 @@ from .gaps import regime as gap_regime
 
 GAUSS = np.polynomial.legendre.leggauss(8)
 
+#: The orifice law of eq. (25) takes the water as incompressible: it holds while the jets' Mach number stays below
+#: this (the common bound for treating a flow as incompressible, a density change under 5 %).
+PORT_MACH_LIMIT = 0.3
+
 #: A chamber cavitates where free gas and vapour fill more than this share of it (a hundred times the nuclei
 #: at the exhaust pressure for the design's x_g0 = 1e-5).
 CAVITY_FLAG = 1e-3
@@ -58,6 +62,9 @@ class Run:
     max_cavity_volume: pint.Quantity
     max_cavity_fraction: float
     floor_reached: bool
+    #: The largest jet velocity through an open port, sqrt(2 |dp| / rho), over the speed of sound: eq. (25)'s
+    #: incompressible law holds while it stays below PORT_MACH_LIMIT.
+    port_mach: float
     #: The largest Reynolds number of each gap over the cycle (on D_h = 2 c_r) and its laminar-equivalent.
     gap_reynolds: dict = field(default_factory=dict)
     gap_regimes: dict = field(default_factory=dict)
@@ -169,12 +176,16 @@ def instantaneous_si(model, op, sol, th, balances: bool = True) -> dict:
     compression = compression - P_e * compressibility
     direct = direct - P_e * (supply - exhaust_out)
     cavity = np.vstack([op.fluid.cavity_fraction(P_A) * V_A, op.fluid.cavity_fraction(P_B) * V_B])
+    open_ = 1e-3 * model.si.A_max
+    jets = [np.where(a > open_, np.abs(dp), 0.0) for a, dp in zip(model.port_areas_si(th), (
+        P_s - P_A, P_e - P_A, P_s - P_B, P_e - P_B), strict=True)]
+    jet = np.sqrt(2 * np.maximum.reduce(jets) / op.rho)  # the orifice's jet velocity, eq. (25)
     return dict(P_A=P_A, P_B=P_B, supply_flow=supply, force=force, torque=torque, hydraulic=hydraulic,
                 throttling=throttling, leakage=leakage, friction=friction, compression=compression, kinetic=kinetic,
                 compression_direct=direct, exhaust_flow=exhaust_out, compressibility_flow=compressibility,
                 piston_leak=np.abs(q_ab), gland_leak=q_gA + q_gB, piston_dp=P_A - P_B,
                 gland_dp=np.maximum(np.abs(P_A - P_e), np.abs(P_B - P_e)), cavity=cavity,
-                cavity_fraction=np.maximum(cavity[0] / V_A, cavity[1] / V_B))
+                cavity_fraction=np.maximum(cavity[0] / V_A, cavity[1] / V_B), jet=jet)
 
 
 def evaluate(model, op, sol, panels: int, points: int | None = None) -> Run:
@@ -247,6 +258,7 @@ def evaluate(model, op, sol, panels: int, points: int | None = None) -> Run:
         max_cavity_volume=result(float(np.max(terms["cavity"])), "V_g"),
         max_cavity_fraction=float(np.max(terms["cavity_fraction"])),
         floor_reached=bool(p_min <= op.fluid.floor * (1 + 1e-12)),
+        port_mach=float(np.max(terms["jet"]) / op.sound_speed),
         gap_reynolds=reynolds, gap_regimes=regimes,
         leakage_flows={"piston": result(m * mean["piston_leak"], "Q_l"),
                        "gland": result(m * mean["gland_leak"], "Q_l")},

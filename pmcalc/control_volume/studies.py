@@ -34,7 +34,7 @@ def _solve_column(args):
         out.append((run.mean_torque.to("ft*lbf").m, run.mean_supply_flow.to("gpm").m, _nan(run.efficiency),
                     run.min_pressure.to("psi").m, _nan(run.volumetric_efficiency),
                     _nan(run.mechanical_efficiency), float(run.regime == "motor"), run.max_cavity_fraction,
-                    run.gap_reynolds["piston"], run.gap_reynolds["gland"]))
+                    run.gap_reynolds["piston"], run.gap_reynolds["gland"], run.port_mach))
     return out
 
 
@@ -46,7 +46,8 @@ def operating_map(model: MotorModel, rotary_speeds, supply_pressures, exhaust_pr
     Returns a dict of arrays (shape speeds x pressures): mean torque (ft*lbf), mean supply flow (gpm), the
     overall, volumetric and mechanical efficiencies (NaN where they leave (0, 1]: braking, underfilled), the
     least chamber pressure (psi), ``motoring`` (True where the motor runs as a motor, False where it brakes),
-    the largest cavity fraction and the gaps' largest Reynolds numbers; and the grid.
+    the largest cavity fraction, the gaps' largest Reynolds numbers and the ports' jet Mach number (what decides
+    the laws); and the grid.
     ``progress`` shows a text progress line: by default when the output is a terminal (an interactive sweep),
     never in the book build or a test; ``progress=True`` asks for it in a notebook. The solver
     tolerance is ``rtol``, the periodicity's ``max(1e-6, 10 rtol)``. The default 1e-5 keeps the means within
@@ -77,7 +78,7 @@ def operating_map(model: MotorModel, rotary_speeds, supply_pressures, exhaust_pr
             "efficiency": arr[..., 2], "min_pressure": Q_(arr[..., 3], "psi"),
             "volumetric_efficiency": arr[..., 4], "mechanical_efficiency": arr[..., 5],
             "motoring": arr[..., 6] > 0.5, "max_cavity_fraction": arr[..., 7],
-            "piston_reynolds": arr[..., 8], "gland_reynolds": arr[..., 9]}
+            "piston_reynolds": arr[..., 8], "gland_reynolds": arr[..., 9], "port_mach": arr[..., 10]}
 
 
 @dataclass(frozen=True)

@@ -17,6 +17,7 @@ import pandas as pd
 
 from ...axial_module import Motor
 from ...control_volume import MotorModel, Run, StudyRow
+from ...control_volume.results import PORT_MACH_LIMIT
 from ...core.units import Q_, sigfig
 from ..tables import markdown
 from .common import deg_axis
@@ -87,7 +88,9 @@ def figure14_summary(model: MotorModel, run: Run) -> str:
         f"  chamber pressure {sigfig(run.min_pressure.to('psi').m)} to {sigfig(run.max_pressure.to('psi').m)} psi "
         f"(vapour pressure {sigfig(run.vapour_pressure.to('psi').m, 3)} psi; cavitation: "
         f"{'yes' if run.cavitation else 'no'}, largest cavity {sigfig(run.max_cavity_volume.to('in**3').m, 3)} in^3)",
-        f"  gaps: {gaps}; leakage {sigfig(sum(v.to('gpm').m for v in run.leakage_flows.values()), 4)} gpm",
+        f"  gaps: {gaps}; leakage {sigfig(sum(v.to('gpm').m for v in run.leakage_flows.values()), 4)} gpm; "
+        f"ports' jet Mach number {sigfig(run.port_mach, 2)} (eq. 25 incompressible: "
+        f"{'yes' if run.port_mach < PORT_MACH_LIMIT else 'NO'})",
         f"  mean supply flow {sigfig(run.mean_supply_flow.to('gpm').m)} gpm (ideal D N "
         f"{sigfig(run.ideal_flow.to('gpm').m)}), volumetric efficiency {_eff(run.volumetric_efficiency)}",
         f"  mean torque {sigfig(run.mean_torque.to('ft*lbf').m)} ft·lbf (dp D/2pi "
@@ -161,7 +164,8 @@ def draw_performance(maps: dict, pdm_motor, fig=None):
 
 
 def performance_table(maps: dict):
-    """Per temperature and operating point: speed, flow, torque and the three efficiencies."""
+    """Per temperature and operating point: speed, flow, torque, the three efficiencies, and the numbers that decide
+    the laws there (the gaps' Reynolds numbers, the ports' jet Mach number)."""
     records = []
     for label, mp in maps.items():
         for i, n in enumerate(mp["rotary_speed"].to("rpm").m):
@@ -171,7 +175,10 @@ def performance_table(maps: dict):
                                 "torque [ft·lbf]": sigfig(mp["mean_torque"].to("ft*lbf").m[i, j], 4),
                                 "volumetric": _eff(mp["volumetric_efficiency"][i, j], 3),
                                 "mechanical": _eff(mp["mechanical_efficiency"][i, j], 3),
-                                "overall": _eff(mp["efficiency"][i, j], 3)})
+                                "overall": _eff(mp["efficiency"][i, j], 3),
+                                "Re piston / gland": f"{sigfig(mp['piston_reynolds'][i, j], 2)} / "
+                                                     f"{sigfig(mp['gland_reynolds'][i, j], 2)}",
+                                "jet Mach": sigfig(mp["port_mach"][i, j], 2)})
     return markdown(pd.DataFrame(records), "Performance of the axial motor", index=False)
 
 
