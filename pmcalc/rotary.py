@@ -37,6 +37,9 @@ import sympy as sp
 
 from . import requirements as req
 from .axial_module import AT_REST, AxialModule, Motor, grid_si
+from .control_volume.gaps import Gap
+from .control_volume.model import ChamberMotor
+from .control_volume.stiffness import liner_stiffness_si
 from .core.data import Parameter, load_parameters, with_overrides
 from .core.quantities import angle, arg, count, number, result, speed
 from .core.quantities import friction as friction_coefficient
@@ -45,7 +48,8 @@ from .core.units import Q_, sigfig
 from .equations import rotary as eq
 from .kinematics import LAWS, CamLaw, cam
 
-__all__ = ["Block", "MotorStats", "RotaryModule", "configurations", "design", "motor_stats"]
+__all__ = ["Block", "MotorStats", "RotaryModule", "RotaryMotorModel", "RotarySI", "configurations", "cv_design",
+           "design", "motor_stats"]
 
 MODULES = (1, 2, 3, 4)
 
@@ -445,3 +449,328 @@ def requirement_check(torques: dict, rocks, depth_of_cut) -> list[CheckRow]:
     """
     return [CheckRow(name, t.to("ft*lbf"), {r.label: req.largest_bit(t, r.ucs, depth_of_cut).to("in") for r in rocks})
             for name, t in torques.items()]
+
+
+# -- the rotary module's control volume (issue 18) --------------------------------------------------------------------
+
+@cache
+def cv_design() -> dict[str, Parameter]:
+    """What the block diagram leaves out, ``data/rotary_control_volume.toml`` (cached)."""
+    return load_parameters("rotary_control_volume.toml")
+
+
+#: The design values the rotary control volume takes from the axial motor's file (the same valves, orifice, water
+#: and nuclei), so that both motors are solved on the same physics.
+SHARED_KEYS = ("port_ramp", "valve_advance", "valve_overlap", "discharge_coefficient", "orifice_transition",
+               "temperature", "free_gas", "gas_exponent", "liner_modulus", "liner_poisson")
+_OWN_KEYS = ("end_clearance", "port_drop", "design_speed", "port_land", "port_passage_length", "blade_clearance",
+             "hub_clearance", "face_land", "hub_bore_radius", "screw_sleeve_length", "steel_density",
+             "thrust_bearing_friction", "thrust_bearing_radius", "spline_friction", "spline_radius")
+_OPTIONS = ("compression", "gap_law", "fluid", "port_area")
+
+
+def _plain(value) -> float:
+    """A dimensionless design value as a float (a data file's quantity or a keyword's number)."""
+    return float(np.asarray(value.to("dimensionless").m if isinstance(value, pint.Quantity) else value))
+
+
+@dataclass(frozen=True)
+class RotarySI:
+    """The rotary control volume's design values as SI floats (the fields :class:`ChamberMotor` reads, and the
+    rotary module's own)."""
+
+    V_0: float
+    A_max: float
+    theta_r: float
+    theta_a: float
+    theta_o: float
+    C_d: float
+    p_cr: float
+    T_f: float
+    x_g0: float
+    n_g: float
+    K_c: float
+    A_vol: float  # the chambers' volume per metre of the ring's travel, n_b A_b r_b / (r_ps tan lambda)
+    I_rp: float  # the rotary piston's moment of inertia (kg m**2)
+    eta_screw: float
+    eta_thrust: float
+    eta_spline: float
+
+
+@dataclass(frozen=True)
+class RotaryMotorModel(ChamberMotor):
+    """A motor of ``modules`` rotary piston modules with rotary valves: the control volume of chapter 6's module.
+
+    The n_b blades of a module and the n_b vanes between them make 2 n_b chambers, alternately A (growing while
+    the ring rises) and B; by symmetry the n_b chambers of a kind hold one pressure, so a module is two lumped
+    chambers, as the axial module is, whose volume per unit of the ring's travel z is
+    A_vol = n_b A_b r_b / (r_ps tan lambda) (the rotary piston turns z / (r_ps tan lambda)). It is solved by the
+    same parts as the axial motor (:class:`pmcalc.control_volume.ChamberMotor`: the ports and their timing, the
+    gap law in every regime, the chamber's stiffness with cavitation, the periodic solve, the quadratures).
+
+    What the block diagram leaves out, here in:
+
+    - an **end clearance** and **real ports**: each chamber's port is a slot in the end plate beside its vane,
+      sized for ``port_drop`` at the design flow's peak, which the blade must not cover at the end of its
+      stroke: the stroke is the packing limit less twice (end clearance + the port's arc), the dead volume what
+      is left at the stroke's end plus the port's passage;
+    - **leakage** past the blades' tips and sides (``"blade"``), the vanes' tips on the hub (``"hub"``), both
+      with the walls' drag, and from the chambers across the hub's end faces to the rotor's bore (``"gland"``);
+    - the **rotary piston's inertia** (its hub, blades and screw sleeve), reflected to the ring;
+    - the friction of the **power screw**, of the **two thrust bearings** that carry the ring's force on the
+      rotary piston, and of the ring's **anti-rotation spline**, and the harmonic drive's (eqs. 12-15).
+
+    Build with :meth:`from_data`; change with :meth:`with_` (which rebuilds the stroke and ports). ``rotary`` is
+    the rotary module (its block diagram, at the stroke the ports leave); ``module`` the harmonic drive as the
+    solve sees it.
+    """
+
+    rotary: RotaryModule
+    modules: int
+    port_area: pint.Quantity
+    dead_volume: pint.Quantity
+    values: tuple  # (name, value) of the design values of the three data files, after the overrides
+    compression: str = "isentropic"
+    gap_law: str = "regimes"
+    fluid: object = "water"
+
+    def __post_init__(self):
+        self.check_timing()
+
+    # -- construction -------------------------------------------------------------------------------------------
+    @classmethod
+    def from_data(cls, modules=None, **overrides) -> RotaryMotorModel:
+        """The two-module motor of the data files; keywords override a design value of
+        ``data/rotary_module.toml`` (``harmonics``, ``blades``, ``blade_length``, ``friction``, ...),
+        ``data/rotary_control_volume.toml`` (``end_clearance``, ``port_drop``, ``blade_clearance``, ...), the
+        shared ones of ``data/control_volume.toml`` (``temperature``, ``port_ramp``, ...), or ``port_area``
+        (instead of the one ``port_drop`` sizes), ``fluid`` (``"water"``, a mud's name or a
+        :class:`pmcalc.fluid.DrillingMud`), ``compression``, ``gap_law``."""
+        from .control_volume import design as axial_cv_design
+        from .control_volume.model import power_fluid
+
+        module_keys = {f.name for f in fields(RotaryModule)} | set(design())
+        known = module_keys | set(_OWN_KEYS) | set(SHARED_KEYS) | set(_OPTIONS)
+        unknown = set(overrides) - known
+        if unknown:
+            raise TypeError(f"no design value {sorted(unknown)}; known: {sorted(known)}")
+        own = {k: p.value for k, p in cv_design().items()}
+        shared = {k: axial_cv_design()[k].value for k in SHARED_KEYS}
+        own.update({k: v for k, v in overrides.items() if k in _OWN_KEYS})
+        shared.update({k: v for k, v in overrides.items() if k in SHARED_KEYS})
+        module_over = {k: v for k, v in overrides.items() if k in module_keys}
+        n_mod = count(own["modules"].m if modules is None else modules, "modules")
+        fluid = power_fluid(overrides.get("fluid", "water"))
+        probe = RotaryModule.from_data(**{k: v for k, v in module_over.items() if k != "stroke"})
+        si = probe.parameters_si
+        r_1, r_2, n_b = si["r_1"], si["r_2"], probe.blades
+        span = r_2 - r_1 - 2 * float(arg(own["port_land"], "port_land", "L_l", high=(r_2 - r_1) / 2))
+        # The ports: each chamber's slot in the end plate, sized for port_drop at the peak of the flow a module draws
+        # at the design speed (water at 20 C, 998.2 kg/m**3: sized once, not per fluid). That flow is the stroke's,
+        # and the stroke is what the ports and the end clearance leave: alpha = alpha_max - 2 (delta + c alpha),
+        # with the port's arc c alpha, solved in closed form.
+        C_d = float(_plain(shared["discharge_coefficient"]))
+        r_mid = 0.5 * (r_1 + r_2)
+        end = float(arg(own["end_clearance"], "end_clearance", "L_l", low=0.0, low_inclusive=True)) / r_1
+        th = np.linspace(0.0, 2 * math.pi / probe.harmonics, 4000, endpoint=False)  # a uniform periodic grid
+        v = np.abs(probe.cam.velocity_si(th))
+        peak_over_mean = float(v.max() / v.mean())
+        drop = float(arg(own["port_drop"], "port_drop", "Delta_p_m"))
+        omega = float(speed(own["design_speed"], "design_speed"))
+        # the module's displacement per radian of stroke, and the port area per radian of stroke
+        d_alpha = 2 * probe.harmonics * n_b * si["L_b"] * (r_2**2 - r_1**2) / 2
+        area_per_alpha = d_alpha * omega / (2 * math.pi) * peak_over_mean / (C_d * math.sqrt(2 * drop / 998.2))
+        if "port_area" in overrides:
+            A_total = float(arg(overrides["port_area"], "port_area", "A_max"))
+            port_arc = A_total / n_b / (span * r_mid)
+            alpha = probe.stroke_limit_si - 2 * (end + port_arc)
+        else:
+            c = area_per_alpha / (n_b * span * r_mid)
+            alpha = (probe.stroke_limit_si - 2 * end) / (1 + 2 * c)
+            A_total = area_per_alpha * alpha
+            port_arc = c * alpha
+        lost = 2 * (end + port_arc)
+        if "stroke" in module_over:
+            alpha = float(arg(module_over["stroke"], "stroke", "alpha"))
+        if alpha <= 0 or alpha + lost > probe.stroke_limit_si * (1 + 1e-9):
+            raise ValueError(
+                f"no stroke is left: the blades' packing limit {sigfig(math.degrees(probe.stroke_limit_si))} deg "
+                f"less twice the end clearance ({sigfig(math.degrees(end))} deg) and the port's arc "
+                f"({sigfig(math.degrees(port_arc))} deg for {sigfig(Q_(A_total / n_b, 'm**2').to('in**2').m)} in^2 "
+                f"a chamber) leaves {sigfig(math.degrees(probe.stroke_limit_si - lost))} deg; the valid range of "
+                "the stroke is (0, that]: fewer blades, a larger port_drop or a smaller end_clearance")
+        module = RotaryModule.from_data(**{**module_over, "stroke": Q_(alpha, "rad").to("deg")})
+        L_b = module.parameters_si["L_b"]
+        passage = float(arg(own["port_passage_length"], "port_passage_length", "L_l"))
+        V_0 = n_b * (0.5 * (end + port_arc) * (r_2**2 - r_1**2) * L_b + A_total / n_b * passage)
+        values = {**own, **shared, "modules": n_mod}
+        return cls(rotary=module, modules=n_mod, port_area=Q_(A_total, "m**2").to("in**2"),
+                   dead_volume=Q_(V_0, "m**3").to("in**3"), values=tuple(sorted(values.items())),
+                   compression=overrides.get("compression", "isentropic"),
+                   gap_law=overrides.get("gap_law", "regimes"), fluid=fluid)
+
+    @cached_property
+    def _overrides(self) -> dict:
+        return dict(self.values)
+
+    def value(self, name: str):
+        """A design value of the motor (after the overrides): ``value("end_clearance")``, ..."""
+        try:
+            return self._overrides[name]
+        except KeyError:
+            raise KeyError(f"no design value {name!r}; known: {sorted(self._overrides)}") from None
+
+    def with_(self, **changes) -> RotaryMotorModel:
+        """A copy with some design values changed, rebuilt from the data (the stroke, the ports and the dead
+        volume follow the geometry)."""
+        m = self.rotary
+        kept = {**{k: v for k, v in self._overrides.items() if k != "modules"},
+                "harmonics": m.harmonics, "blades": m.blades, "friction": m.friction,
+                "screw_friction": m.screw_friction, "law": m.law, "compression": self.compression,
+                "gap_law": self.gap_law, "fluid": self.fluid}
+        for f in ("inner_radius", "outer_radius", "blade_length", "blade_thickness", "vane_thickness",
+                  "screw_radius", "cam_radius", "ring_mass"):
+            kept[f] = getattr(m, f)
+        modules = changes.pop("modules", self.modules)
+        return RotaryMotorModel.from_data(modules=modules, **{**kept, **changes})
+
+    # -- the SI core ---------------------------------------------------------------------------------------------
+    @cached_property
+    def si(self) -> RotarySI:
+        v = self._overrides
+        m = self.rotary
+        s = m.parameters_si
+        r_1, r_2, L_b, n_b = s["r_1"], s["r_2"], s["L_b"], m.blades
+        housing = float(arg(design()["housing_diameter"].value, "housing_diameter", "d_o", low=2 * r_2))
+        rho_s = float(arg(v["steel_density"], "steel_density", "rho"))
+        r_0 = float(arg(v["hub_bore_radius"], "hub_bore_radius", "r", high=r_1))
+        sleeve = float(arg(v["screw_sleeve_length"], "screw_sleeve_length", "L_l"))
+        r_ps, lam = s["r_ps"], s["lambda_ps"]
+        # the rotary piston: its hub (a tube r_0..r_1), its blades (plates r_1..r_2) and the screw's sleeve
+        # (1/4 in thick at the screw radius)
+        t_sl = Q_(0.25, "in").to("m").m
+        I_hub = rho_s * math.pi * L_b * (r_1**4 - r_0**4) / 2
+        span, r_mid = r_2 - r_1, 0.5 * (r_1 + r_2)
+        I_blades = n_b * rho_s * s["t_b"] * L_b * span * (r_mid**2 + span**2 / 12)
+        a, b = r_ps - t_sl / 2, r_ps + t_sl / 2
+        I_sleeve = rho_s * math.pi * sleeve * (b**4 - a**4) / 2
+        mu_tb = float(friction_coefficient(_plain(v["thrust_bearing_friction"]), "thrust_bearing_friction"))
+        r_tb = float(arg(v["thrust_bearing_radius"], "thrust_bearing_radius", "r"))
+        mu_sp = float(friction_coefficient(_plain(v["spline_friction"]), "spline_friction"))
+        r_sp = float(arg(v["spline_radius"], "spline_radius", "r"))
+        eta_ps = m.screw_efficiency
+        lead = r_ps * math.tan(lam)
+        eta_sp = 1 - mu_sp * lead / (eta_ps * r_sp)
+        if eta_sp <= 0:
+            raise ValueError(f"spline_friction = {mu_sp} locks the ring: its friction force exceeds the screw's "
+                             f"axial force (valid range: below {sigfig(eta_ps * r_sp / lead)} for this screw)")
+        E = float(arg(v["liner_modulus"], "liner_modulus", "E_y"))
+        nu = float(number(_plain(v["liner_poisson"]), "liner_poisson", "nu_p", high=0.5))
+        beta = math.pi / m.harmonics
+        return RotarySI(
+            V_0=float(arg(self.dead_volume, "dead_volume", "V_0")),
+            A_max=float(arg(self.port_area, "port_area", "A_max", low=0.0, low_inclusive=True,
+                            high=n_b * (r_2**2 - r_1**2) * beta, high_inclusive=True)),
+            theta_r=float(arg(v["port_ramp"], "port_ramp", "theta_r")),
+            theta_a=float(arg(v["valve_advance"], "valve_advance", "theta_a")),
+            theta_o=float(arg(v["valve_overlap"], "valve_overlap", "theta_o")),
+            C_d=float(number(_plain(v["discharge_coefficient"]), "discharge_coefficient", "C_d", high=1.0,
+                             high_inclusive=True)),
+            p_cr=float(arg(v["orifice_transition"], "orifice_transition", "p_cr")),
+            T_f=float(arg(v["temperature"], "temperature", "T_f", low=273.15, low_inclusive=True, high=643.15,
+                          high_inclusive=True)),
+            x_g0=float(number(_plain(v["free_gas"]), "free_gas", "x_g0", low=0.0, low_inclusive=False, high=0.1)),
+            n_g=float(number(_plain(v["gas_exponent"]), "gas_exponent", "n_g", high=1.4, high_inclusive=True)),
+            # the chambers' outer wall is the housing's bore (the blades' tips seal on it): its compliance
+            K_c=liner_stiffness_si(2 * r_2, housing, E, nu),
+            A_vol=n_b * m.blade_area_si * m.pressure_centroid_si / lead,
+            I_rp=I_hub + I_blades + I_sleeve,
+            eta_screw=eta_ps,
+            eta_thrust=1 / (1 + mu_tb * r_tb * eta_ps / lead),
+            eta_spline=eta_sp,
+        )
+
+    @cached_property
+    def module(self) -> AxialModule:
+        """The harmonic drive loaded by the ring, as the solve's module (``rotary`` is the rotary module itself):
+        the ring's cam, the chambers' volume per unit of its travel as the area (so that its displacement is the
+        module's), the ring's mass, the harmonic drive's friction."""
+        return AxialModule(self.rotary.cam, Q_(self.si.A_vol, "m**2"), self.rotary.ring_mass, self.rotary.friction)
+
+    # -- what the solve needs (ChamberMotor) ------------------------------------------------------------------------
+    def _lengths(self):
+        s = self.rotary.parameters_si
+        return s["r_1"], s["r_2"], s["L_b"], self.rotary.blades, s["t_b"], s["t_v"]
+
+    def gaps(self) -> dict[str, Gap]:
+        """The leakage paths of a module, all n_b blades and vanes together: across each blade (its tip on the
+        housing bore and its two sides on the end plates, over the blade's thickness), across each vane (its tip
+        on the hub, over the vane's thickness), and from each lumped chamber across the hub's end faces to the
+        rotor's bore (the exhaust: two faces, over the chambers' half of the hub's circumference, on the land)."""
+        r_1, r_2, L_b, n_b, t_b, t_v = self._lengths()
+        v = self._overrides
+        c_b = float(arg(v["blade_clearance"], "blade_clearance", "c_r", low=0.0, low_inclusive=True))
+        c_h = float(arg(v["hub_clearance"], "hub_clearance", "c_r", low=0.0, low_inclusive=True))
+        land = float(arg(v["face_land"], "face_land", "L_l"))
+        return {"blade": Gap(n_b * (L_b + 2 * (r_2 - r_1)), c_b, t_b, 0.0, self.gap_law),
+                "hub": Gap(n_b * L_b, c_h, t_v, 0.0, self.gap_law),
+                "gland": Gap(2 * math.pi * r_1, c_b, land, 0.0, self.gap_law)}
+
+    def drag_si(self, omega: float) -> float:
+        """The walls' drag flow across (A to B) per unit of the ring's dz/dtheta: -(c/2) U for each gap, the blades'
+        tips moving at r_2 psi', their sides at the mid radius, the hub under the vanes at r_1, with
+        psi' = omega dz/dtheta / (r_ps tan lambda)."""
+        r_1, r_2, L_b, n_b, _, _ = self._lengths()
+        g = self.gaps()
+        s = self.rotary.parameters_si
+        lead = s["r_ps"] * math.tan(s["lambda_ps"])
+        r_mid = 0.5 * (r_1 + r_2)
+        blade = g["blade"].clearance / 2 * n_b * (L_b * r_2 + 2 * (r_2 - r_1) * r_mid)
+        hub = g["hub"].clearance / 2 * n_b * L_b * r_1
+        return -(blade + hub) * omega / lead
+
+    @property
+    def rotary_inertia_mass_si(self) -> float:
+        """The rotary piston's inertia reflected to the ring, I_RP / (r_ps tan lambda)^2 (kg)."""
+        s = self.rotary.parameters_si
+        return self.si.I_rp / (s["r_ps"] * math.tan(s["lambda_ps"])) ** 2
+
+    @property
+    def moving_mass_si(self) -> float:
+        """The ring's mass and the rotary piston's inertia reflected to it (kg)."""
+        return self.rotary.ring_mass_si + self.rotary_inertia_mass_si
+
+    @property
+    def chain_efficiency(self) -> float:
+        """eta_ps eta_tb eta_sp: the power screw, the thrust bearings and the spline, in the motoring direction."""
+        si = self.si
+        return si.eta_screw * si.eta_thrust * si.eta_spline
+
+    def cam_force_si(self, th, P_A, P_B, omega):
+        """(F_A on the harmonic drive, F_A without the losses before it) at angles th. The blades' torque less the
+        rotary piston's inertia, reflected to the ring, A_vol (P_A - P_B) - I_RP zddot / (r_ps tan lambda)^2, passes
+        the power screw, the thrust bearings and the spline (their efficiency eta when it drives the ring, 1/eta
+        when the ring drives it back); the ring's own inertia follows."""
+        mod, si = self.module, self.si
+        zdd = mod.cam.acceleration_si(th) * omega**2
+        zdot = mod.cam.velocity_si(th) * omega
+        drive = si.A_vol * (np.asarray(P_A) - np.asarray(P_B)) - self.rotary_inertia_mass_si * zdd
+        eta = self.chain_efficiency
+        through = np.where(drive * zdot >= 0, eta * drive, drive / eta)
+        ring = self.rotary.ring_mass_si * zdd
+        return through - ring, drive - ring
+
+    # -- the block diagram's prediction for the same module ----------------------------------------------------------
+    def block_diagram_si(self, flow_rate: float, dp: float) -> dict:
+        """Chapter 6's lossless block diagram for this motor's module (its stroke and lead angle): the mean speed
+        Q / D (rad/s) and the mean torque dp D / (2 pi) (N m), with ``modules`` modules."""
+        D = self.rotary.displacement_si * self.modules
+        return {"speed": 2 * math.pi * flow_rate / D, "torque": dp * D / (2 * math.pi),
+                "mechanical_torque": self.modules * self.rotary.torque_si(dp)}
+
+    @property
+    def packing_displacement(self):
+        """The displacement at the blades' packing limit, chapter 6's module (in**3/rev, all modules): D is
+        proportional to the stroke."""
+        s = self.rotary.parameters_si
+        return self.displacement * (self.rotary.stroke_limit_si / s["alpha"])

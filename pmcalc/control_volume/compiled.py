@@ -26,9 +26,11 @@ from . import kernels as k
 LAYOUT = ("law", "S", "m", "A", "V0", "period", "A_max", "r0", "r1", "rr", "t0", "t1", "tr", "k", "p_cr", "P_s",
           "P_e", "omega", "drag", "K0", "K1", "p_v", "x_g0", "n_g", "K_c", "floor",
           "p_kx", "p_kq", "p_lam", "p_K", "p_u0", "p_h", "p_xlow", "p_mode",
-          "g_kx", "g_kq", "g_lam", "g_K", "g_u0", "g_h", "g_xlow", "g_mode")
+          "g_kx", "g_kq", "g_lam", "g_K", "g_u0", "g_h", "g_xlow", "g_mode",
+          "b_kx", "b_kq", "b_lam", "b_K", "b_u0", "b_h", "b_xlow", "b_mode")
 LAWS = ("harmonic", "cycloidal", "polynomial345")
-GAP_TABLE, GAP_LAMINAR, GAP_SHUT = 0.0, 1.0, 2.0
+#: The gap laws: the tabulated regimes, the laminar annulus, a shut gap, a Bingham plastic's laminar slot flow.
+GAP_TABLE, GAP_LAMINAR, GAP_SHUT, GAP_BINGHAM = 0.0, 1.0, 2.0, 3.0
 
 
 def pack(values: dict) -> np.ndarray:
@@ -83,10 +85,20 @@ def openings(phi, start, end, ramp, period):
 
 @njit(cache=True)
 def gap(p, o, lr, sl, dp):
-    """(Q, dQ/d dp) of a gap whose constants start at p[o] (kx, kq, lam, K, u0, h, x_low, mode)."""
+    """(Q, dQ/d dp) of a gap whose constants start at p[o] (kx, kq, lam, K, u0, h, x_low, mode); for a Bingham
+    plastic (mode GAP_BINGHAM) p[o] is the laminar conductance g and p[o + 1] the yield's pressure difference a:
+    Q = g dp (1 - 3/2 a/dp + 1/2 (a/dp)^3) above a, none below (Buckingham-Reiner; dQ/d dp = g (1 - (a/dp)^3))."""
     mode = p[o + 7]
     if mode == GAP_SHUT:
         return 0.0, 0.0
+    if mode == GAP_BINGHAM:
+        d = abs(dp)
+        a = p[o + 1]
+        if d <= a:
+            return 0.0, 0.0
+        x = a / d
+        q = p[o] * d * (1 - 1.5 * x + 0.5 * x * x * x)
+        return (q if dp >= 0 else -q), p[o] * (1 - x * x * x)
     kx, kq, lam, K = p[o], p[o + 1], p[o + 2], p[o + 3]
     if mode == GAP_LAMINAR:
         g = kq * kx / lam
@@ -140,7 +152,9 @@ def rhs_jac(th, PA, PB, p, tabs, f, J, want_jac):
     V_A, V_B, dV = V0 + A * z, V0 + A * (S - z), A * v
     ka, kr = kk * rise, kk * ret
     q_ab, g_ab = gap(p, 26, tabs[0], tabs[1], PA - PB)
-    q_ab += p[18] * v
+    q_b, g_b = gap(p, 42, tabs[4], tabs[5], PA - PB)  # a second gap across (the rotary module's hub)
+    q_ab += q_b + p[18] * v
+    g_ab += g_b
     q_gA, g_gA = gap(p, 34, tabs[2], tabs[3], PA - P_e)
     q_gB, g_gB = gap(p, 34, tabs[2], tabs[3], PB - P_e)
     Q_A = k.orifice(ka, P_s - PA, p_cr) + k.orifice(kr, P_e - PA, p_cr) - q_ab - q_gA

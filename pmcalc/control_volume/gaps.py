@@ -10,6 +10,16 @@ back by cubic Hermite interpolation (error below 1e-8 here). Below Re = 500 the 
 is solved in closed form, so the laminar limit is exact. The flow is Q_l = W_g mu Re / (2 rho), signed
 with the pressure difference; ``law="laminar"`` keeps only the laminar friction (no entrance loss), for
 comparison with the textbook annulus.
+
+A drilling mud (a Bingham plastic of plastic viscosity mu_p and yield stress tau_y) flows through a narrow gap
+only where the wall shear exceeds the yield stress, dp > a = 2 tau_y L / c_r, and then with a plug in the middle
+of the gap: Buckingham and Reiner's laminar slot flow Q = g dp (1 - 3/2 a/dp + 1/2 (a/dp)^3), g the Newtonian
+laminar conductance at mu_p (Bird, Stewart and Lightfoot, *Transport Phenomena*, problem 2B.7; Bourgoyne et al.,
+*Applied Drilling Engineering*, 1986, sec. 4.4, the slot approximation of a narrow annulus). It holds while
+the gap's Reynolds number stays below Hanks' (1963) critical one at its Hedstrom number
+(:func:`pmcalc.fluid.hanks_critical_reynolds`, :meth:`Gap.bingham_critical_reynolds`): the report computes both
+at every operating point (mud gaps of a thousandth of an inch stay far below it). The eccentricity's
+Newtonian factor (1 + 3/2 e^2) is kept as an approximation, and the entrance loss left out (both assumed).
 """
 
 from __future__ import annotations
@@ -89,46 +99,61 @@ class Gap:
         lam = _law_functions()[2](self.eccentricity) * ratio  # (f Re)_lam L / D_h
         return 2 * rho * Dh**2 / mu**2, self.width * mu / (2 * rho), lam, ratio
 
-    def packed(self, rho: float, mu: float):
+    def packed(self, rho: float, mu: float, tau_y: float = 0.0):
         """(constants, ln Re table, its slopes) of the compiled gap flow (:func:`.compiled.gap`): the constants in
-        its order kx, kq, lam, K, u0, h, x_low, mode."""
-        from .compiled import GAP_LAMINAR, GAP_SHUT, GAP_TABLE
+        its order kx, kq, lam, K, u0, h, x_low, mode (for a yield stress ``tau_y`` > 0: the Bingham slot's
+        conductance and yield pressure difference first)."""
+        from .compiled import GAP_BINGHAM, GAP_LAMINAR, GAP_SHUT, GAP_TABLE
 
         if self.clearance == 0:
             return np.array([1.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, GAP_SHUT]), np.zeros(2), np.zeros(2)
         kx, kq, lam, ratio = self.constants(rho, mu)
         K = self.loss_coefficient
+        if tau_y < 0:
+            raise ValueError(f"yield stress tau_y = {tau_y!r} Pa is outside the valid range [0, inf)")
+        if tau_y > 0:
+            empty = np.zeros(2)
+            threshold = 2 * tau_y * self.length / self.clearance
+            return np.array([kq * kx / lam, threshold, 0.0, 0.0, 0.0, 1.0, 0.0, GAP_BINGHAM]), empty, empty
         if self.law == "laminar":
             empty = np.zeros(2)
             return np.array([kx, kq, lam, K, 0.0, 1.0, 0.0, GAP_LAMINAR]), empty, empty
         u, lr, sl = table(ratio, K, self.eccentricity)
         return np.array([kx, kq, lam, K, u[0], u[1] - u[0], math.exp(u[0]), GAP_TABLE]), lr, sl
 
-    def flow_si(self, dp, rho: float, mu: float):
+    def flow_si(self, dp, rho: float, mu: float, tau_y: float = 0.0):
         """Q_l (m**3/s) from the higher pressure, at pressure differences ``dp`` (Pa; arrays): the compiled
-        solver's own :func:`.compiled.gap` at each."""
+        solver's own :func:`.compiled.gap` at each (``tau_y``: a Bingham plastic's yield stress, Pa)."""
         from .compiled import gap_flows
 
         dp = np.asarray(dp, dtype=float)
         if self.clearance == 0:
             return np.zeros_like(dp)
-        p, lr, sl = self.packed(rho, mu)
+        p, lr, sl = self.packed(rho, mu, tau_y)
         return gap_flows(p, lr, sl, np.ascontiguousarray(dp.ravel())).reshape(dp.shape)
 
-    def reynolds_si(self, dp, rho: float, mu: float):
-        """|Re| of the pressure flow at pressure differences ``dp`` (Pa; arrays): |Q_l| 2 rho / (W_g mu)."""
+    def reynolds_si(self, dp, rho: float, mu: float, tau_y: float = 0.0):
+        """|Re| of the pressure flow at pressure differences ``dp`` (Pa; arrays): |Q_l| 2 rho / (W_g mu) (mu the
+        plastic viscosity of a Bingham plastic: its Reynolds number)."""
         if self.clearance == 0:
             return np.zeros_like(np.asarray(dp, dtype=float))
-        return np.abs(self.flow_si(dp, rho, mu)) / self.constants(rho, mu)[1]
+        return np.abs(self.flow_si(dp, rho, mu, tau_y)) / self.constants(rho, mu)[1]
 
-    def scalar(self, rho: float, mu: float):
+    def bingham_critical_reynolds(self, rho: float, mu: float, tau_y: float) -> float:
+        """Hanks' (1963) critical Reynolds number of a Bingham plastic in this gap, at its Hedstrom number
+        rho tau_y D_h^2 / mu_p^2 (:func:`pmcalc.fluid.hanks_critical_reynolds`; 2100 for a Newtonian fluid)."""
+        from ..fluid import hanks_critical_reynolds, hedstrom_number_si
+
+        return float(hanks_critical_reynolds(hedstrom_number_si(rho, tau_y, mu, self.hydraulic_diameter)))
+
+    def scalar(self, rho: float, mu: float, tau_y: float = 0.0):
         """``f(dp) -> (Q_l, dQ_l/d dp)`` for one pressure difference (the Python right-hand side's inner loop):
         the compiled solver's :func:`.compiled.gap` on this gap's constants."""
         from .compiled import gap
 
         if self.clearance == 0:
             return lambda dp: (0.0, 0.0)
-        p, lr, sl = self.packed(rho, mu)
+        p, lr, sl = self.packed(rho, mu, tau_y)
         return lambda dp: gap(p, 0, lr, sl, dp)
 
     def transition_reynolds(self) -> tuple[float, float]:

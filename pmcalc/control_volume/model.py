@@ -21,6 +21,7 @@ import numpy as np
 import pint
 import sympy as sp
 
+from .. import forces
 from ..axial_module import AxialModule
 from ..axial_module import design as axial_design
 from ..core.data import Parameter, load_parameters
@@ -28,7 +29,7 @@ from ..core.quantities import arg, count, number, speed
 from ..core.symbols import sym
 from ..core.units import Q_, sigfig
 from ..equations import get
-from ..fluid import water_si
+from ..fluid import DrillingMud, fluid_state_si, mud
 from ..kinematics import cam
 from . import codegen, solver
 from .gaps import Gap
@@ -56,6 +57,14 @@ def _eq24():
     """dP/dtheta = beta_f / V (Q / omega - dV/dtheta), eq. (24), lambdified (math)."""
     e = get(24).coherent.rhs
     return sp.lambdify([sym(k) for k in ("beta_f", "V", "Q", "omega", "dV_dtheta")], e, "math")
+
+
+def power_fluid(value):
+    """The power fluid a model takes: ``"water"``, a mud by its name in ``data/fluids.toml`` (``"bentonite"``), or
+    a :class:`pmcalc.fluid.DrillingMud`."""
+    if isinstance(value, str) and value != "water":
+        return mud(value)
+    return value
 
 
 @dataclass(frozen=True)
@@ -94,6 +103,7 @@ class OperatingPoint:
     fluid: ChamberFluid  # the chamber's stiffness at its own pressure
     mean_bulk_modulus: float  # beta_e at the mean pressure (reported; the old model's constant modulus)
     sound_speed: float  # in the liquid at the mean pressure: the ports' jets are incompressible while far below it
+    yield_stress: float = 0.0  # a drilling mud's Bingham yield stress (Pa); water's is zero
 
     @property
     def dp(self) -> float:
@@ -103,9 +113,318 @@ class OperatingPoint:
 MODULE_KEYS = ("law", "stroke", "cam_radius", "harmonics", "piston_mass", "friction")
 
 
+class ChamberMotor:
+    """What the periodic solve needs of a motor of identical double-acting modules, written once for the axial
+    module (:class:`MotorModel`) and the rotary one (:class:`pmcalc.rotary.RotaryMotorModel`).
+
+    Each module has two lumped chambers, A (it grows while the cam rises) and B, of volumes V_0 + A z and
+    V_0 + A (S - z): z the cam follower's travel (the axial piston, or the rotary module's ring) and A the
+    volume swept per unit of it (the piston's annulus; the rotary piston's blades reflected through the power
+    screw). A subclass gives:
+
+    - ``module``: an :class:`pmcalc.axial_module.AxialModule` whose cam is the follower's and whose piston area
+      is A (so that its displacement is the module's), its mass the moving mass, its friction the harmonic
+      drive's;
+    - ``modules``, ``si`` (V_0, A_max, theta_r, theta_a, theta_o, C_d, p_cr, T_f, x_g0, n_g, K_c as SI floats),
+      ``compression``, ``gap_law`` and ``fluid`` (``"water"`` or a :class:`pmcalc.fluid.DrillingMud`);
+    - :meth:`gaps`: the leakage paths, named, the chamber-to-exhaust one named ``"gland"`` and at most two
+      across the piston (A to B); :meth:`drag_si`, the wall's drag flow across;
+    - :meth:`cam_force_si` where the force on the cam is not the pressure's on A less the inertia.
+    """
+
+    def check_timing(self) -> None:
+        """The options and the valve timing in their valid ranges (a subclass's ``__post_init__`` calls it)."""
+        if self.compression not in ("isentropic", "isothermal"):
+            raise ValueError(f"compression = {self.compression!r} is not one of 'isentropic' (the design) "
+                             "and 'isothermal'")
+        if self.gap_law not in ("regimes", "laminar"):
+            raise ValueError(f"gap_law = {self.gap_law!r} is not one of 'regimes' (the design) and 'laminar'")
+        if not (self.fluid == "water" or isinstance(self.fluid, DrillingMud)):
+            raise TypeError(f"fluid = {self.fluid!r} is not 'water' or a pmcalc.fluid.DrillingMud "
+                            "(pmcalc.fluid.mud('bentonite'), ...)")
+        count(self.modules, "modules")
+        si = self.si  # validates every design value
+        beta = math.pi / self.module.cam.harmonics
+        if si.theta_r > (beta + si.theta_o) / 2:
+            raise ValueError(f"port_ramp = {sigfig(math.degrees(si.theta_r))} deg is outside the valid range "
+                             f"(0, {sigfig(math.degrees((beta + si.theta_o) / 2))}] deg: a port must open fully "
+                             "before it closes again (half its open window)")
+        for name, value in (("valve_advance", si.theta_a), ("valve_overlap", si.theta_o)):
+            if abs(value) >= beta / 2:
+                raise ValueError(f"{name} = {sigfig(math.degrees(value))} deg is outside the valid range "
+                                 f"(-{sigfig(math.degrees(beta / 2))}, {sigfig(math.degrees(beta / 2))}) deg: half a "
+                                 "stroke either way")
+
+    @property
+    def displacement(self):
+        """D per module times the modules (in**3/rev)."""
+        return self.module.displacement * self.modules
+
+    def gaps(self) -> dict[str, Gap]:  # pragma: no cover - every motor defines its own
+        raise NotImplementedError
+
+    def across_gaps(self) -> dict[str, Gap]:
+        """The gaps from chamber A to chamber B (all but the gland)."""
+        return {k: g for k, g in self.gaps().items() if k != "gland"}
+
+    def drag_si(self, omega: float) -> float:  # pragma: no cover - every motor defines its own
+        """The drag flow across (A to B, m**3/s) per unit of the follower's dz/dtheta at speed omega."""
+        raise NotImplementedError
+
+    @property
+    def moving_mass_si(self) -> float:
+        """The mass the cam accelerates (kg): the piston's, or the ring's with the rotary piston's reflected."""
+        return self.module.piston_mass_si
+
+    def cam_force_si(self, th, P_A, P_B, omega):
+        """(F_A on the cam follower, F_A without the losses before the cam) at angles th: eq. (11),
+        A (P_A - P_B) - m zddot, both (the axial piston pushes the cam directly)."""
+        mod = self.module
+        zdd = mod.cam.acceleration_si(th) * omega**2
+        force = forces.piston_reaction_si(mod.piston_area_si, P_A, P_B, self.moving_mass_si, zdd)
+        return force, force
+
+    def fluid_state_si(self, T: float, p: float):
+        """The power fluid's state (:func:`pmcalc.fluid.fluid_state_si`): water, or the mud of ``fluid``."""
+        return fluid_state_si(self.fluid, T, p)
+
+    # -- angle-dependent inputs (SI) ------------------------------------------------------------------------
+    @cached_property
+    def ports(self) -> PortTiming:
+        """The valve timing (one object for the arrays, the solver's scalar form and the quadrature's edges)."""
+        si = self.si
+        return PortTiming(self.module.cam.harmonics, si.A_max, si.theta_r, si.theta_a, si.theta_o)
+
+    def period_si(self) -> float:
+        """One rise-return period of a module, 2 beta (rad)."""
+        return self.ports.period
+
+    def volumes_si(self, th):
+        """V_A, V_B (m**3) and dV_A/dtheta, dV_B/dtheta (m**3/rad) at rotor angles th."""
+        c, A = self.module.cam, self.module.piston_area_si
+        z, v = c.displacement_si(th), c.velocity_si(th)
+        V0 = self.si.V_0
+        return V0 + A * z, V0 + A * (c.stroke_si - z), A * v, -A * v
+
+    def port_areas_si(self, th):
+        """Open areas (m**2) of the ports supply-A, exhaust-A, supply-B, exhaust-B at rotor angles th."""
+        return self.ports.areas(th)
+
+    def edges_si(self) -> np.ndarray:
+        """The valve edges and the dwells in one period (rad): the quadrature's breakpoints."""
+        return self.ports.edges()
+
+    # -- the operating point ------------------------------------------------------------------------------------
+    def operating_point_si(self, omega: float, P_s: float, P_e: float) -> OperatingPoint:
+        """The fluid at the exhaust, the supply and their mean (water from IAPWS, or the mud; cached), the
+        chamber's fluid (SI floats)."""
+        si = self.si
+        states = {}
+        for name, p in (("exhaust_pressure", P_e), ("supply_pressure", P_s)):
+            try:
+                states[name] = self.fluid_state_si(si.T_f, p)
+            except ValueError as exc:
+                raise ValueError(f"{name} = {sigfig(Q_(p, 'Pa').to('psi').m)} psi: {exc}") from None
+        mean = self.fluid_state_si(si.T_f, 0.5 * (P_s + P_e))
+
+        def modulus(w):
+            return w.bulk_modulus if self.compression == "isentropic" else w.isothermal_bulk_modulus
+
+        lo, hi = states["exhaust_pressure"], states["supply_pressure"]
+        span = P_s - P_e
+        if span < 1e5:  # nearly equal pressures: the slope from a 1 MPa step
+            hi, span = self.fluid_state_si(si.T_f, P_e + 1e6), 1e6
+        K_0, K_1 = modulus(lo), (modulus(hi) - modulus(lo)) / span
+        fluid = ChamberFluid(K_0=K_0, K_1=K_1, P_e=P_e, p_v=lo.vapour_pressure, x_g0=si.x_g0, n_g=si.n_g,
+                             K_c=si.K_c)
+        return OperatingPoint(omega=omega, P_s=P_s, P_e=P_e, rho=mean.density, mu=mean.viscosity,
+                              vapour_pressure=lo.vapour_pressure, fluid=fluid,
+                              mean_bulk_modulus=float(fluid.beta_si(0.5 * (P_s + P_e))),
+                              sound_speed=mean.speed_of_sound, yield_stress=mean.yield_stress)
+
+    def system_si(self, op: OperatingPoint):
+        """The right-hand side and Jacobian of eq. (24) for both chambers as fast scalar functions
+        ``(theta, P) -> dP/dtheta`` and ``(theta, P) -> J``, the operating point bound in."""
+        q_orifice, dq_orifice, _ = _orifice()
+        eq24 = _eq24()
+        kin = self.module.cam.scalar_si()
+        A, S, V0 = self.module.piston_area_si, self.module.cam.stroke_si, self.si.V_0
+        areas = self.ports.scalar()
+        across = [g.scalar(op.rho, op.mu, op.yield_stress) for g in self.across_gaps().values()]
+        gland = self.gaps()["gland"].scalar(op.rho, op.mu, op.yield_stress)
+        beta = op.fluid.scalar()
+        k = self.si.C_d * math.sqrt(2 / op.rho)
+        p_cr, P_s, P_e, omega = self.si.p_cr, op.P_s, op.P_e, op.omega
+        drag = self.drag_si(omega)
+
+        def piston(dp):
+            q = g = 0.0
+            for f in across:
+                dq, dg = f(dp)
+                q, g = q + dq, g + dg
+            return q, g
+
+        def parts(th, P_A, P_B):
+            z, v = kin(th)
+            rise, ret = areas(th)  # supply-A and exhaust-B open on the rise, exhaust-A and supply-B on the return
+            V_A, V_B, dV = V0 + A * z, V0 + A * (S - z), A * v
+            ka, kr = k * rise, k * ret
+            q_ab, g_ab = piston(P_A - P_B)
+            q_ab += drag * v
+            q_gA, g_gA = gland(P_A - P_e)
+            q_gB, g_gB = gland(P_B - P_e)
+            Q_A = q_orifice(ka, P_s - P_A, p_cr) + q_orifice(kr, P_e - P_A, p_cr) - q_ab - q_gA
+            Q_B = q_orifice(kr, P_s - P_B, p_cr) + q_orifice(ka, P_e - P_B, p_cr) + q_ab - q_gB
+            return V_A, V_B, dV, ka, kr, Q_A, Q_B, g_ab, g_gA, g_gB
+
+        def rhs(th, P):
+            P_A, P_B = P
+            V_A, V_B, dV, _, _, Q_A, Q_B, *_ = parts(th, P_A, P_B)
+            return [eq24(beta(P_A)[0], V_A, Q_A, omega, dV), eq24(beta(P_B)[0], V_B, Q_B, omega, -dV)]
+
+        def jac(th, P):
+            P_A, P_B = P
+            V_A, V_B, dV, ka, kr, Q_A, Q_B, g_ab, g_gA, g_gB = parts(th, P_A, P_B)
+            b_A, db_A = beta(P_A)
+            b_B, db_B = beta(P_B)
+            dQA_dA = -dq_orifice(ka, P_s - P_A, p_cr) - dq_orifice(kr, P_e - P_A, p_cr) - g_ab - g_gA
+            dQB_dB = -dq_orifice(kr, P_s - P_B, p_cr) - dq_orifice(ka, P_e - P_B, p_cr) - g_ab - g_gB
+            return [[db_A / V_A * (Q_A / omega - dV) + b_A / V_A * dQA_dA / omega, b_A / V_A * g_ab / omega],
+                    [b_B / V_B * g_ab / omega, db_B / V_B * (Q_B / omega + dV) + b_B / V_B * dQB_dB / omega]]
+
+        return rhs, jac
+
+    def compiled_si(self, op: OperatingPoint):
+        """The parameter array and gap tables of the compiled right-hand side (:mod:`.compiled`): the same
+        values :meth:`system_si` binds, in the layout :data:`.compiled.LAYOUT` defines."""
+        from . import compiled
+
+        si, ports = self.si, self.ports
+        (r0, r1), (t0, t1) = ports.windows()
+        across = list(self.across_gaps().values())
+        if not 1 <= len(across) <= 2:
+            raise ValueError(f"the compiled solve takes one or two gaps across the piston, not {len(across)}")
+        slots = (("p_", across[0]), ("g_", self.gaps()["gland"]), ("b_", across[1] if len(across) > 1 else None))
+        values = dict(law=compiled.LAWS.index(self.module.cam.law), S=self.module.cam.stroke_si,
+                      m=self.module.cam.harmonics, A=self.module.piston_area_si, V0=si.V_0, period=ports.period,
+                      A_max=si.A_max, r0=r0, r1=r1, rr=ports.window_ramp(r0, r1), t0=t0, t1=t1,
+                      tr=ports.window_ramp(t0, t1),
+                      k=si.C_d * math.sqrt(2 / op.rho), p_cr=si.p_cr, P_s=op.P_s, P_e=op.P_e, omega=op.omega,
+                      drag=self.drag_si(op.omega),
+                      K0=op.fluid.K_0, K1=op.fluid.K_1, p_v=op.fluid.p_v, x_g0=op.fluid.x_g0, n_g=op.fluid.n_g,
+                      K_c=op.fluid.K_c, floor=op.fluid.floor)
+        tabs = []
+        for prefix, gap in slots:
+            shut = Gap(1.0, 0.0, 1.0)  # no second gap across: a shut one
+            constants, lr, sl = (gap or shut).packed(op.rho, op.mu, op.yield_stress)  # in compiled.gap's order
+            values.update(zip((prefix + k for k in ("kx", "kq", "lam", "K", "u0", "h", "xlow", "mode")), constants,
+                              strict=True))
+            tabs += [np.ascontiguousarray(lr, dtype=float), np.ascontiguousarray(sl, dtype=float)]
+        return compiled.pack(values), tuple(tabs)
+
+    def flows_si(self, op: OperatingPoint, th, P_A, P_B) -> dict:
+        """The ports' and gaps' flows (m**3/s, positive into the chamber for the ports; A to B and chamber to
+        exhaust for the gaps) at angles th and chamber pressures (arrays): the evaluation's integrands."""
+        _, _, q = _orifice()
+        a_sA, a_eA, a_sB, a_eB = self.port_areas_si(th)
+        k, p_cr = self.si.C_d * math.sqrt(2 / op.rho), self.si.p_cr
+        v = self.module.cam.velocity_si(th)
+        drag = self.drag_si(op.omega) * v
+        across = {name: g.flow_si(P_A - P_B, op.rho, op.mu, op.yield_stress) for name, g in self.across_gaps().items()}
+        gland = self.gaps()["gland"]
+        return dict(q_sA=q(k * a_sA, op.P_s - P_A, p_cr), q_eA=q(k * a_eA, op.P_e - P_A, p_cr),
+                    q_sB=q(k * a_sB, op.P_s - P_B, p_cr), q_eB=q(k * a_eB, op.P_e - P_B, p_cr),
+                    q_ab=sum(across.values()) + drag, q_drag=drag, q_across=across,
+                    q_gA=gland.flow_si(P_A - op.P_e, op.rho, op.mu, op.yield_stress),
+                    q_gB=gland.flow_si(P_B - op.P_e, op.rho, op.mu, op.yield_stress))
+
+    def _quasi_steady_si(self, op: OperatingPoint, th: float) -> np.ndarray:
+        """Chamber pressures (Pa) at angle th of the rise if each chamber passed its volume rate through its open
+        port by eq. (25) alone: A below the supply, B above the exhaust. A start close to the cycle's own."""
+        _, _, dV_A, dV_B = self.volumes_si(th)
+        a_sA, _, _, a_eB = self.port_areas_si(th)
+        if a_sA <= 0 or a_eB <= 0:  # a port shut: no quasi-steady flow through it; start from the manifolds
+            return np.array([op.P_s, op.P_e])
+        C_d = self.si.C_d
+        drop_A = 0.5 * op.rho * (dV_A * op.omega / (C_d * a_sA)) ** 2
+        drop_B = 0.5 * op.rho * (dV_B * op.omega / (C_d * a_eB)) ** 2
+        return np.array([op.P_s - min(drop_A, op.dp), op.P_e + min(drop_B, op.dp)])
+
+    # -- the solve ---------------------------------------------------------------------------------------------------
+    def simulate(self, rotary_speed, supply_pressure, exhaust_pressure, *, rtol: float = 1e-6,
+                 periodic_tol: float = 1e-6, max_periods: int = 30, panels: int = 240, start=None,
+                 points: int = 3601, warn: bool = True, engine: str = "compiled"):
+        """The periodic steady state at a constant rotor speed between a supply and an exhaust (absolute).
+
+        ``points`` is the number of angles of the returned arrays over a revolution (the means do not depend
+        on it: they are quadratures). ``start`` (a previous :class:`Run` of a nearby operating point)
+        warm-starts the periods from its chamber pressures at theta = 0; the periodicity is verified all
+        the same. Without it, the start is found by integrating the last quarter of a half-period from the
+        quasi-steady port pressures (``solver.COLD_START_TAIL``).
+
+        ``engine`` is ``"compiled"`` (the right-hand side and the Radau IIA integrator in numba,
+        :mod:`.compiled`) or ``"scipy"`` (the same equations in Python through ``solve_ivp`` with
+        ``solver.INTEGRATOR``): the same method, the same solution to the tolerance.
+
+        A point where the motor brakes (the shaft absorbs power: at high speed the ports cannot feed the
+        chambers) is solved and returned with ``regime == "brake"``, and ``warn`` raises a
+        ``RuntimeWarning`` that names the speed.
+
+        Raises ValueError for sealed chambers (no port and no clearance: their trapped mass, not the valves,
+        would set the pressures) and SolverError when the integrator fails or the cycle-to-cycle change of
+        the chamber pressures does not fall below ``periodic_tol`` of the differential pressure in
+        ``max_periods``.
+        """
+        from .results import Run, evaluate
+
+        for name, value, ok in (("rtol", rtol, 0 < rtol < 0.1), ("periodic_tol", periodic_tol, 0 < periodic_tol < 1),
+                                ("max_periods", max_periods, isinstance(max_periods, int) and max_periods >= 1),
+                                ("panels", panels, isinstance(panels, int) and panels >= 2),
+                                ("points", points, isinstance(points, int) and points >= 3)):
+            if not ok:
+                raise ValueError(f"{name} = {value!r} is outside the valid range (rtol and periodic_tol in (0, 0.1) "
+                                 "and (0, 1); max_periods >= 1, panels >= 2 and points >= 3 integers)")
+        if engine not in ("compiled", "scipy"):
+            raise ValueError(f"engine = {engine!r} is not one of 'compiled' (numba: the right-hand side and scipy's "
+                             "Radau IIA compiled) and 'scipy' (the same equations in Python, solve_ivp)")
+        if start is not None and not isinstance(start, Run):
+            raise TypeError(f"start = {start!r} must be a previous Run or None")
+        if self.si.A_max == 0 and all(g.clearance == 0 for g in self.gaps().values()):
+            raise ValueError("port_area = 0 in^2 and clearance = 0 in seal the chambers: no flow reaches them, so "
+                             "their trapped mass, not the supply and exhaust, would fix the pressures and there is "
+                             "no operating point to solve; give the ports an area or the piston a clearance")
+        omega = float(speed(rotary_speed))
+        if omega <= 0:
+            raise ValueError(f"rotary_speed = {sigfig(Q_(omega, 'rad/s').to('rpm').m)} rpm is outside the valid "
+                             "range (0, inf) rpm: the model runs at a constant, positive speed")
+        P_e = float(arg(exhaust_pressure, "exhaust_pressure", "P_e"))
+        P_s = float(arg(supply_pressure, "supply_pressure", "P_s", low=P_e))
+        op = self.operating_point_si(omega, P_s, P_e)
+        t0 = time.perf_counter()
+        y0 = None if start is None else start.start_state_si
+        cold = lambda th: self._quasi_steady_si(op, th)  # noqa: E731
+        atol = 1e-9 * op.dp
+        if engine == "compiled":
+            integrate = solver.compiled_integrator(*self.compiled_si(op), rtol, atol)
+        else:
+            integrate = solver.scipy_integrator(*self.system_si(op), rtol, atol)
+        sol, periods, change = solver.periodic(integrate, self.period_si() / 2, op.dp, cold, periodic_tol, max_periods,
+                                               y0, upper=P_s + 10 * op.dp)
+        run = evaluate(self, op, sol, panels, points)
+        run = replace(run, periods=periods, cycle_change=change, converged=True,
+                      solve_seconds=time.perf_counter() - t0, start_state_si=tuple(sol.sol(np.array([0.0]))[:, 0]))
+        if warn and run.regime == "brake":
+            warnings.warn(f"rotary_speed = {sigfig(Q_(omega, 'rad/s').to('rpm').m)} rpm: the motor brakes "
+                          f"(mean torque {sigfig(run.mean_torque.to('ft*lbf').m)} ft*lbf, shaft power "
+                          f"{sigfig(run.shaft_power.to('hp').m)} hp): the ports cannot feed the chambers at this "
+                          "speed (the supply pressure is lost across them), so the rotor drives the pistons",
+                          RuntimeWarning, stacklevel=2)
+        return run
+
+
 @dataclass(frozen=True)
-class MotorModel:
-    """A motor of ``modules`` identical axial modules with rotary valves, in water.
+class MotorModel(ChamberMotor):
+    """A motor of ``modules`` identical axial modules with rotary valves, in water (or a drilling mud).
 
     Fields are the design values of ``data/axial_module.toml`` (the module) and ``data/control_volume.toml``
     (valves, clearances, water, the liner); build with :meth:`from_data`, change with :meth:`with_`.
@@ -138,15 +457,12 @@ class MotorModel:
     #: The gaps' law: "regimes" (laminar to turbulent, with entrance and exit losses; the design) or
     #: "laminar" (the textbook annulus), to measure what the regime changes.
     gap_law: str = "regimes"
+    #: The power fluid: "water" (IAPWS; the design) or a drilling mud, :func:`pmcalc.fluid.mud`.
+    fluid: object = "water"
 
     def __post_init__(self):
-        if self.compression not in ("isentropic", "isothermal"):
-            raise ValueError(f"compression = {self.compression!r} is not one of 'isentropic' (the design) "
-                             "and 'isothermal'")
-        if self.gap_law not in ("regimes", "laminar"):
-            raise ValueError(f"gap_law = {self.gap_law!r} is not one of 'regimes' (the design) and 'laminar'")
-        count(self.modules, "modules")
-        si = self.si  # validates every design value
+        self.check_timing()
+        si = self.si
         area = math.pi / 4 * (si.d_l**2 - si.d_r**2)
         if abs(self.module.piston_area_si - area) > 1e-9 * area:
             have, want = (sigfig(Q_(a, "m**2").to("in**2").m) for a in (self.module.piston_area_si, area))
@@ -217,6 +533,8 @@ class MotorModel:
         for key in ("discharge_coefficient", "eccentricity", "free_gas", "gas_exponent", "liner_poisson"):
             value = kwargs[key]
             kwargs[key] = float(value.to("dimensionless").m) if isinstance(value, pint.Quantity) else float(value)
+        if "fluid" in kwargs:
+            kwargs["fluid"] = power_fluid(kwargs["fluid"])
         return cls(module=module, modules=count(n, "modules"), **kwargs)
 
     def with_(self, **changes) -> MotorModel:
@@ -237,19 +555,9 @@ class MotorModel:
                                                                                      self.rotor_diameter),
                 module_changes.get("piston_mass", self.module.piston_mass),
                 module_changes.get("friction", self.module.friction))
+        if "fluid" in changes:
+            changes["fluid"] = power_fluid(changes["fluid"])
         return replace(self, **changes)
-
-    @property
-    def displacement(self):
-        """D = 2 m A_p S per module times the modules (in**3/rev)."""
-        return self.module.displacement * self.modules
-
-    # -- angle-dependent inputs (SI) ------------------------------------------------------------------------
-    @cached_property
-    def ports(self) -> PortTiming:
-        """The valve timing (one object for the arrays, the solver's scalar form and the quadrature's edges)."""
-        si = self.si
-        return PortTiming(self.module.cam.harmonics, si.A_max, si.theta_r, si.theta_a, si.theta_o)
 
     def gaps(self) -> dict[str, Gap]:
         """The piston's gap (liner and rotor lands in parallel, chamber to chamber) and the rotor's gland
@@ -258,216 +566,8 @@ class MotorModel:
         return {"piston": Gap(math.pi * (si.d_l + si.d_r), si.c_r, si.L_p, si.e_g, self.gap_law),
                 "gland": Gap(math.pi * si.d_r, si.c_r, si.L_g, si.e_g, self.gap_law)}
 
-    def period_si(self) -> float:
-        """One rise-return period of a module, 2 beta (rad)."""
-        return self.ports.period
-
-    def volumes_si(self, th):
-        """V_A, V_B (m**3) and dV_A/dtheta, dV_B/dtheta (m**3/rad) at rotor angles th."""
-        c, A = self.module.cam, self.module.piston_area_si
-        z, v = c.displacement_si(th), c.velocity_si(th)
-        V0 = self.si.V_0
-        return V0 + A * z, V0 + A * (c.stroke_si - z), A * v, -A * v
-
-    def port_areas_si(self, th):
-        """Open areas (m**2) of the ports supply-A, exhaust-A, supply-B, exhaust-B at rotor angles th."""
-        return self.ports.areas(th)
-
-    def edges_si(self) -> np.ndarray:
-        """The valve edges and the dwells in one period (rad): the quadrature's breakpoints."""
-        return self.ports.edges()
-
-    # -- the operating point ------------------------------------------------------------------------------------
-    def operating_point_si(self, omega: float, P_s: float, P_e: float) -> OperatingPoint:
-        """Water at the exhaust, the supply and their mean (IAPWS, cached), the chamber's fluid (SI floats)."""
-        si = self.si
-        states = {}
-        for name, p in (("exhaust_pressure", P_e), ("supply_pressure", P_s)):
-            try:
-                states[name] = water_si(si.T_f, p)
-            except ValueError as exc:
-                raise ValueError(f"{name} = {sigfig(Q_(p, 'Pa').to('psi').m)} psi: {exc}") from None
-        mean = water_si(si.T_f, 0.5 * (P_s + P_e))
-
-        def modulus(w):
-            return w.bulk_modulus if self.compression == "isentropic" else w.isothermal_bulk_modulus
-
-        lo, hi = states["exhaust_pressure"], states["supply_pressure"]
-        span = P_s - P_e
-        if span < 1e5:  # nearly equal pressures: the slope from a 1 MPa step
-            hi, span = water_si(si.T_f, P_e + 1e6), 1e6
-        K_0, K_1 = modulus(lo), (modulus(hi) - modulus(lo)) / span
-        fluid = ChamberFluid(K_0=K_0, K_1=K_1, P_e=P_e, p_v=lo.vapour_pressure, x_g0=si.x_g0, n_g=si.n_g,
-                             K_c=si.K_c)
-        return OperatingPoint(omega=omega, P_s=P_s, P_e=P_e, rho=mean.density, mu=mean.viscosity,
-                              vapour_pressure=lo.vapour_pressure, fluid=fluid,
-                              mean_bulk_modulus=float(fluid.beta_si(0.5 * (P_s + P_e))),
-                              sound_speed=mean.speed_of_sound)
-
-    def system_si(self, op: OperatingPoint):
-        """The right-hand side and Jacobian of eq. (24) for both chambers as fast scalar functions
-        ``(theta, P) -> dP/dtheta`` and ``(theta, P) -> J``, the operating point bound in."""
-        q_orifice, dq_orifice, _ = _orifice()
-        eq24 = _eq24()
-        kin = self.module.cam.scalar_si()
-        A, S, V0 = self.module.piston_area_si, self.module.cam.stroke_si, self.si.V_0
-        areas = self.ports.scalar()
-        gaps = self.gaps()
-        piston, gland = gaps["piston"].scalar(op.rho, op.mu), gaps["gland"].scalar(op.rho, op.mu)
-        beta = op.fluid.scalar()
-        k = self.si.C_d * math.sqrt(2 / op.rho)
-        p_cr, P_s, P_e, omega = self.si.p_cr, op.P_s, op.P_e, op.omega
-        # The piston's drag flow, from A to B against its motion: -(W_g c_r / 2) U_w, U_w = omega dz/dtheta.
-        drag = -gaps["piston"].width * gaps["piston"].clearance / 2 * omega
-
-        def parts(th, P_A, P_B):
-            z, v = kin(th)
-            rise, ret = areas(th)  # supply-A and exhaust-B open on the rise, exhaust-A and supply-B on the return
-            V_A, V_B, dV = V0 + A * z, V0 + A * (S - z), A * v
-            ka, kr = k * rise, k * ret
-            q_ab, g_ab = piston(P_A - P_B)
-            q_ab += drag * v
-            q_gA, g_gA = gland(P_A - P_e)
-            q_gB, g_gB = gland(P_B - P_e)
-            Q_A = q_orifice(ka, P_s - P_A, p_cr) + q_orifice(kr, P_e - P_A, p_cr) - q_ab - q_gA
-            Q_B = q_orifice(kr, P_s - P_B, p_cr) + q_orifice(ka, P_e - P_B, p_cr) + q_ab - q_gB
-            return V_A, V_B, dV, ka, kr, Q_A, Q_B, g_ab, g_gA, g_gB
-
-        def rhs(th, P):
-            P_A, P_B = P
-            V_A, V_B, dV, _, _, Q_A, Q_B, *_ = parts(th, P_A, P_B)
-            return [eq24(beta(P_A)[0], V_A, Q_A, omega, dV), eq24(beta(P_B)[0], V_B, Q_B, omega, -dV)]
-
-        def jac(th, P):
-            P_A, P_B = P
-            V_A, V_B, dV, ka, kr, Q_A, Q_B, g_ab, g_gA, g_gB = parts(th, P_A, P_B)
-            b_A, db_A = beta(P_A)
-            b_B, db_B = beta(P_B)
-            dQA_dA = -dq_orifice(ka, P_s - P_A, p_cr) - dq_orifice(kr, P_e - P_A, p_cr) - g_ab - g_gA
-            dQB_dB = -dq_orifice(kr, P_s - P_B, p_cr) - dq_orifice(ka, P_e - P_B, p_cr) - g_ab - g_gB
-            return [[db_A / V_A * (Q_A / omega - dV) + b_A / V_A * dQA_dA / omega, b_A / V_A * g_ab / omega],
-                    [b_B / V_B * g_ab / omega, db_B / V_B * (Q_B / omega + dV) + b_B / V_B * dQB_dB / omega]]
-
-        return rhs, jac
-
-    def compiled_si(self, op: OperatingPoint):
-        """The parameter array and gap tables of the compiled right-hand side (:mod:`.compiled`): the same
-        values :meth:`system_si` binds, in the layout :data:`.compiled.LAYOUT` defines."""
-        from . import compiled
-
-        si, ports = self.si, self.ports
-        (r0, r1), (t0, t1) = ports.windows()
-        gaps = self.gaps()
-        values = dict(law=compiled.LAWS.index(self.module.cam.law), S=self.module.cam.stroke_si,
-                      m=self.module.cam.harmonics, A=self.module.piston_area_si, V0=si.V_0, period=ports.period,
-                      A_max=si.A_max, r0=r0, r1=r1, rr=ports.window_ramp(r0, r1), t0=t0, t1=t1,
-                      tr=ports.window_ramp(t0, t1),
-                      k=si.C_d * math.sqrt(2 / op.rho), p_cr=si.p_cr, P_s=op.P_s, P_e=op.P_e, omega=op.omega,
-                      drag=-gaps["piston"].width * gaps["piston"].clearance / 2 * op.omega,
-                      K0=op.fluid.K_0, K1=op.fluid.K_1, p_v=op.fluid.p_v, x_g0=op.fluid.x_g0, n_g=op.fluid.n_g,
-                      K_c=op.fluid.K_c, floor=op.fluid.floor)
-        tabs = []
-        for prefix, gap in (("p_", gaps["piston"]), ("g_", gaps["gland"])):
-            constants, lr, sl = gap.packed(op.rho, op.mu)  # the gap's own packing, in compiled.gap's order
-            values.update(zip((prefix + k for k in ("kx", "kq", "lam", "K", "u0", "h", "xlow", "mode")), constants,
-                              strict=True))
-            tabs += [np.ascontiguousarray(lr, dtype=float), np.ascontiguousarray(sl, dtype=float)]
-        return compiled.pack(values), tuple(tabs)
-
-    def flows_si(self, op: OperatingPoint, th, P_A, P_B) -> dict:
-        """The ports' and gaps' flows (m**3/s, positive into the chamber for the ports; A to B and chamber to
-        exhaust for the gaps) at angles th and chamber pressures (arrays): the evaluation's integrands."""
-        _, _, q = _orifice()
-        a_sA, a_eA, a_sB, a_eB = self.port_areas_si(th)
-        k, p_cr = self.si.C_d * math.sqrt(2 / op.rho), self.si.p_cr
-        gaps = self.gaps()
-        v = self.module.cam.velocity_si(th)
-        drag = -gaps["piston"].width * gaps["piston"].clearance / 2 * op.omega * v
-        return dict(q_sA=q(k * a_sA, op.P_s - P_A, p_cr), q_eA=q(k * a_eA, op.P_e - P_A, p_cr),
-                    q_sB=q(k * a_sB, op.P_s - P_B, p_cr), q_eB=q(k * a_eB, op.P_e - P_B, p_cr),
-                    q_ab=gaps["piston"].flow_si(P_A - P_B, op.rho, op.mu) + drag, q_drag=drag,
-                    q_gA=gaps["gland"].flow_si(P_A - op.P_e, op.rho, op.mu),
-                    q_gB=gaps["gland"].flow_si(P_B - op.P_e, op.rho, op.mu))
-
-    def _quasi_steady_si(self, op: OperatingPoint, th: float) -> np.ndarray:
-        """Chamber pressures (Pa) at angle th of the rise if each chamber passed its volume rate through its open
-        port by eq. (25) alone: A below the supply, B above the exhaust. A start close to the cycle's own."""
-        _, _, dV_A, dV_B = self.volumes_si(th)
-        a_sA, _, _, a_eB = self.port_areas_si(th)
-        if a_sA <= 0 or a_eB <= 0:  # a port shut: no quasi-steady flow through it; start from the manifolds
-            return np.array([op.P_s, op.P_e])
-        C_d = self.si.C_d
-        drop_A = 0.5 * op.rho * (dV_A * op.omega / (C_d * a_sA)) ** 2
-        drop_B = 0.5 * op.rho * (dV_B * op.omega / (C_d * a_eB)) ** 2
-        return np.array([op.P_s - min(drop_A, op.dp), op.P_e + min(drop_B, op.dp)])
-
-    # -- the solve ---------------------------------------------------------------------------------------------------
-    def simulate(self, rotary_speed, supply_pressure, exhaust_pressure, *, rtol: float = 1e-6,
-                 periodic_tol: float = 1e-6, max_periods: int = 30, panels: int = 240, start=None,
-                 points: int = 3601, warn: bool = True, engine: str = "compiled"):
-        """The periodic steady state at a constant rotor speed between a supply and an exhaust (absolute).
-
-        ``points`` is the number of angles of the returned arrays over a revolution (the means do not depend
-        on it: they are quadratures). ``start`` (a previous :class:`Run` of a nearby operating point)
-        warm-starts the periods from its chamber pressures at theta = 0; the periodicity is verified all
-        the same. Without it, the start is found by integrating the last quarter of a half-period from the
-        quasi-steady port pressures (``solver.COLD_START_TAIL``).
-
-        ``engine`` is ``"compiled"`` (the right-hand side and the Radau IIA integrator in numba,
-        :mod:`.compiled`) or ``"scipy"`` (the same equations in Python through ``solve_ivp`` with
-        ``solver.INTEGRATOR``): the same method, the same solution to the tolerance.
-
-        A point where the motor brakes (the shaft absorbs power: at high speed the ports cannot feed the
-        chambers) is solved and returned with ``regime == "brake"``, and ``warn`` raises a
-        ``RuntimeWarning`` that names the speed.
-
-        Raises ValueError for sealed chambers (no port and no clearance: their trapped mass, not the valves,
-        would set the pressures) and SolverError when the integrator fails or the cycle-to-cycle change of
-        the chamber pressures does not fall below ``periodic_tol`` of the differential pressure in
-        ``max_periods``.
-        """
-        from .results import Run, evaluate
-
-        for name, value, ok in (("rtol", rtol, 0 < rtol < 0.1), ("periodic_tol", periodic_tol, 0 < periodic_tol < 1),
-                                ("max_periods", max_periods, isinstance(max_periods, int) and max_periods >= 1),
-                                ("panels", panels, isinstance(panels, int) and panels >= 2),
-                                ("points", points, isinstance(points, int) and points >= 3)):
-            if not ok:
-                raise ValueError(f"{name} = {value!r} is outside the valid range (rtol and periodic_tol in (0, 0.1) "
-                                 "and (0, 1); max_periods >= 1, panels >= 2 and points >= 3 integers)")
-        if engine not in ("compiled", "scipy"):
-            raise ValueError(f"engine = {engine!r} is not one of 'compiled' (numba: the right-hand side and scipy's "
-                             "Radau IIA compiled) and 'scipy' (the same equations in Python, solve_ivp)")
-        if start is not None and not isinstance(start, Run):
-            raise TypeError(f"start = {start!r} must be a previous Run or None")
-        if self.si.A_max == 0 and self.si.c_r == 0:
-            raise ValueError("port_area = 0 in^2 and clearance = 0 in seal the chambers: no flow reaches them, so "
-                             "their trapped mass, not the supply and exhaust, would fix the pressures and there is "
-                             "no operating point to solve; give the ports an area or the piston a clearance")
-        omega = float(speed(rotary_speed))
-        if omega <= 0:
-            raise ValueError(f"rotary_speed = {sigfig(Q_(omega, 'rad/s').to('rpm').m)} rpm is outside the valid "
-                             "range (0, inf) rpm: the model runs at a constant, positive speed")
-        P_e = float(arg(exhaust_pressure, "exhaust_pressure", "P_e"))
-        P_s = float(arg(supply_pressure, "supply_pressure", "P_s", low=P_e))
-        op = self.operating_point_si(omega, P_s, P_e)
-        t0 = time.perf_counter()
-        y0 = None if start is None else start.start_state_si
-        cold = lambda th: self._quasi_steady_si(op, th)  # noqa: E731
-        atol = 1e-9 * op.dp
-        if engine == "compiled":
-            integrate = solver.compiled_integrator(*self.compiled_si(op), rtol, atol)
-        else:
-            integrate = solver.scipy_integrator(*self.system_si(op), rtol, atol)
-        sol, periods, change = solver.periodic(integrate, self.period_si() / 2, op.dp, cold, periodic_tol, max_periods,
-                                               y0, upper=P_s + 10 * op.dp)
-        run = evaluate(self, op, sol, panels, points)
-        run = replace(run, periods=periods, cycle_change=change, converged=True,
-                      solve_seconds=time.perf_counter() - t0, start_state_si=tuple(sol.sol(np.array([0.0]))[:, 0]))
-        if warn and run.regime == "brake":
-            warnings.warn(f"rotary_speed = {sigfig(Q_(omega, 'rad/s').to('rpm').m)} rpm: the motor brakes "
-                          f"(mean torque {sigfig(run.mean_torque.to('ft*lbf').m)} ft*lbf, shaft power "
-                          f"{sigfig(run.shaft_power.to('hp').m)} hp): the ports cannot feed the chambers at this "
-                          "speed (the supply pressure is lost across them), so the rotor drives the pistons",
-                          RuntimeWarning, stacklevel=2)
-        return run
+    def drag_si(self, omega: float) -> float:
+        """The piston's drag flow, from A to B against its motion: -(W_g c_r / 2) U_w with U_w = omega dz/dtheta,
+        per unit of dz/dtheta."""
+        g = self.gaps()["piston"]
+        return -g.width * g.clearance / 2 * omega

@@ -17,6 +17,7 @@ import pint
 from .. import forces
 from ..core.quantities import result
 from ..core.units import Q_
+from ..fluid import hanks_critical_reynolds, hedstrom_number_si
 from .gaps import regime as gap_regime
 
 GAUSS = np.polynomial.legendre.leggauss(8)
@@ -79,6 +80,11 @@ class Run:
     mean_exhaust_flow: pint.Quantity = Q_(math.nan, "gpm")
     mean_compressibility_flow: pint.Quantity = Q_(math.nan, "gpm")
     compression_direct: pint.Quantity = Q_(math.nan, "hp")
+    #: The ports' largest jet Reynolds number (on the open port's equivalent diameter; a mud's on its plastic
+    #: viscosity) and the critical one below which a jet would not be the turbulent orifice of eq. (25) (2100;
+    #: Hanks' at the port's Hedstrom number for a mud).
+    port_reynolds: float = math.nan
+    port_critical_reynolds: float = math.nan
 
     @property
     def regime(self) -> str:
@@ -145,10 +151,12 @@ def instantaneous_si(model, op, sol, th, balances: bool = True) -> dict:
     V_A, V_B, dV_A, dV_B = model.volumes_si(th)
     mod = model.module
     zdd = mod.cam.acceleration_si(th) * omega**2
-    force = forces.piston_reaction_si(mod.piston_area_si, P_A, P_B, mod.piston_mass_si, zdd)
+    # The force on the cam follower, and the force without the losses before the cam (the rotary module's screw,
+    # thrust bearings and spline; none for the axial piston): the friction loss is what both take.
+    force, lossless = model.cam_force_si(th, P_A, P_B, omega)
     phi = mod.cam.pressure_angle_si(th)
     torque = forces.torque_si(force, phi, mod.cam.radius_si, mod.friction)
-    ideal_torque = forces.torque_si(force, phi, mod.cam.radius_si, 0.0)
+    ideal_torque = forces.torque_si(lossless, phi, mod.cam.radius_si, 0.0)
     supply = q_sA + q_sB  # volume flow in from the supply (per module)
     exhaust_out = -(q_eA + q_eB) + q_gA + q_gB
     # Powers per module (W). The hydraulic input is dp Q_s, the supply flow across the motor's differential
@@ -170,7 +178,7 @@ def instantaneous_si(model, op, sol, th, balances: bool = True) -> dict:
     compressibility = -(G_A * dV_A + G_B * dV_B) * omega
     net_A, net_B = q_sA + q_eA - q_ab - q_gA, q_sB + q_eB + q_ab - q_gB
     direct = P_A * (net_A - dV_A * omega) + P_B * (net_B - dV_B * omega)
-    kinetic = mod.piston_mass_si * zdd * mod.cam.velocity_si(th) * omega  # d(m zdot^2/2)/dt, zero over a cycle
+    kinetic = model.moving_mass_si * zdd * mod.cam.velocity_si(th) * omega  # d(m zdot^2/2)/dt, zero over a cycle
     # With the input dp Q_s, the exhaust's share of the compressed water, P_e (Q_s - Q_e), joins the compression
     # term: together an O(dp/beta) remainder of the input, of either sign.
     compression = compression - P_e * compressibility
@@ -180,7 +188,9 @@ def instantaneous_si(model, op, sol, th, balances: bool = True) -> dict:
     jets = [np.where(a > open_, np.abs(dp), 0.0) for a, dp in zip(model.port_areas_si(th), (
         P_s - P_A, P_e - P_A, P_s - P_B, P_e - P_B), strict=True)]
     jet = np.sqrt(2 * np.maximum.reduce(jets) / op.rho)  # the orifice's jet velocity, eq. (25)
-    return dict(P_A=P_A, P_B=P_B, supply_flow=supply, force=force, torque=torque, hydraulic=hydraulic,
+    across = {f"leak_{name}": np.abs(np.asarray(q, dtype=float) * np.ones_like(th))
+              for name, q in fl["q_across"].items()}
+    return dict(**across, P_A=P_A, P_B=P_B, supply_flow=supply, force=force, torque=torque, hydraulic=hydraulic,
                 throttling=throttling, leakage=leakage, friction=friction, compression=compression, kinetic=kinetic,
                 compression_direct=direct, exhaust_flow=exhaust_out, compressibility_flow=compressibility,
                 piston_leak=np.abs(q_ab), gland_leak=q_gA + q_gB, piston_dp=P_A - P_B,
@@ -213,6 +223,7 @@ def evaluate(model, op, sol, panels: int, points: int | None = None) -> Run:
     mean = {k: float(np.sum(wts * terms[k])) for k in (
         "torque", "supply_flow", "hydraulic", "throttling", "leakage", "friction", "compression", "kinetic",
         "compression_direct", "exhaust_flow", "compressibility_flow", "piston_leak", "gland_leak")}
+    across = model.across_gaps()
     omega, m = op.omega, model.modules
     grid = np.linspace(0.0, 2 * math.pi, 3601 if points is None else points)
     phases = np.arange(m) * (period / 2) / m
@@ -235,10 +246,20 @@ def evaluate(model, op, sol, panels: int, points: int | None = None) -> Run:
     D = model.module.displacement_si  # m**3/rev per module
     gaps = model.gaps()
     reynolds, regimes = {}, {}
-    for name, key in (("piston", "piston_dp"), ("gland", "gland_dp")):
-        re = float(np.max(gaps[name].reynolds_si(terms[key], op.rho, op.mu)))
+    for name, gap in gaps.items():
+        key = "gland_dp" if name == "gland" else "piston_dp"
+        re = float(np.max(gap.reynolds_si(terms[key], op.rho, op.mu, op.yield_stress)))
         reynolds[name] = re
-        regimes[name] = gap_regime(float(gaps[name].laminar_equivalent(re)))
+        if op.yield_stress > 0:  # a Bingham plastic: laminar below Hanks' critical Reynolds number, where its law holds
+            regimes[name] = "laminar" if re < gap.bingham_critical_reynolds(op.rho, op.mu, op.yield_stress) else (
+                "turbulent")
+        else:
+            regimes[name] = gap_regime(float(gap.laminar_equivalent(re)))
+    # The ports' jets: eq. (25) is the turbulent orifice, which holds far above the laminar range (Re on the open
+    # port's equivalent diameter; for a mud, on its plastic viscosity, against Hanks' critical value).
+    d_port = math.sqrt(4 * max(model.si.A_max, 1e-30) / math.pi)
+    port_re = float(op.rho * np.max(terms["jet"]) * d_port / op.mu)
+    port_critical = float(hanks_critical_reynolds(hedstrom_number_si(op.rho, op.yield_stress, op.mu, d_port)))
     p_min = min(terms["P_A"].min(), terms["P_B"].min())
     return Run(
         theta=Q_(np.degrees(grid), "deg"), chamber_pressure=result(pressures, "P"),
@@ -260,8 +281,10 @@ def evaluate(model, op, sol, panels: int, points: int | None = None) -> Run:
         floor_reached=bool(p_min <= op.fluid.floor * (1 + 1e-12)),
         port_mach=float(np.max(terms["jet"]) / op.sound_speed),
         gap_reynolds=reynolds, gap_regimes=regimes,
-        leakage_flows={"piston": result(m * mean["piston_leak"], "Q_l"),
-                       "gland": result(m * mean["gland_leak"], "Q_l")},
+        leakage_flows={**({"piston": result(m * mean["piston_leak"], "Q_l")} if list(across) == ["piston"] else {
+            name: result(m * float(np.sum(wts * terms[f"leak_{name}"])), "Q_l") for name in across}),
+            "gland": result(m * mean["gland_leak"], "Q_l")},
+        port_reynolds=port_re, port_critical_reynolds=port_critical,
         mean_bulk_modulus=result(op.mean_bulk_modulus, "beta_e"),
         mean_exhaust_flow=result(m * mean["exhaust_flow"], "Q"),
         mean_compressibility_flow=result(m * mean["compressibility_flow"], "Q"),

@@ -12,7 +12,7 @@ import pint
 
 from ..core.quantities import arg, speed
 from ..core.units import Q_
-from .model import MotorModel
+from .model import ChamberMotor, MotorModel
 from .results import Run
 
 __all__ = ["StudyRow", "angle_map", "convergence", "gap_study", "operating_map", "recommended_valves", "valve_study"]
@@ -34,11 +34,12 @@ def _solve_column(args):
         out.append((run.mean_torque.to("ft*lbf").m, run.mean_supply_flow.to("gpm").m, _nan(run.efficiency),
                     run.min_pressure.to("psi").m, _nan(run.volumetric_efficiency),
                     _nan(run.mechanical_efficiency), float(run.regime == "motor"), run.max_cavity_fraction,
-                    run.gap_reynolds["piston"], run.gap_reynolds["gland"], run.port_mach))
+                    max(v for k, v in run.gap_reynolds.items() if k != "gland"), run.gap_reynolds["gland"],
+                    run.port_mach))
     return out
 
 
-def operating_map(model: MotorModel, rotary_speeds, supply_pressures, exhaust_pressure,
+def operating_map(model: ChamberMotor, rotary_speeds, supply_pressures, exhaust_pressure,
                   executor: Executor | None = None, progress: bool | None = None, rtol: float = 1e-5):
     """Solve a grid of operating points (speed x supply pressure); ``executor`` is any
     ``concurrent.futures.Executor`` (a process pool, or a Dask cluster's ``get_executor()``).
@@ -47,7 +48,9 @@ def operating_map(model: MotorModel, rotary_speeds, supply_pressures, exhaust_pr
     overall, volumetric and mechanical efficiencies (NaN where they leave (0, 1]: braking, underfilled), the
     least chamber pressure (psi), ``motoring`` (True where the motor runs as a motor, False where it brakes),
     the largest cavity fraction, the gaps' largest Reynolds numbers and the ports' jet Mach number (what decides
-    the laws); and the grid.
+    the laws: ``piston_reynolds`` is the largest of the gaps across the piston, the rotary module's blades and
+    hub); and the grid. ``model`` is any :class:`.model.ChamberMotor`: the axial :class:`MotorModel` or the
+    rotary :class:`pmcalc.rotary.RotaryMotorModel`.
     ``progress`` shows a text progress line: by default when the output is a terminal (an interactive sweep),
     never in the book build or a test; ``progress=True`` asks for it in a notebook. The solver
     tolerance is ``rtol``, the periodicity's ``max(1e-6, 10 rtol)``. The default 1e-5 keeps the means within
