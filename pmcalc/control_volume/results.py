@@ -85,6 +85,7 @@ class Run:
     #: Hanks' at the port's Hedstrom number for a mud).
     port_reynolds: float = math.nan
     port_critical_reynolds: float = math.nan
+    rotary_speed: pint.Quantity = Q_(math.nan, "rpm")  # the constant rotor speed of the solve
 
     @property
     def regime(self) -> str:
@@ -284,7 +285,7 @@ def evaluate(model, op, sol, panels: int, points: int | None = None) -> Run:
         leakage_flows={**({"piston": result(m * mean["piston_leak"], "Q_l")} if list(across) == ["piston"] else {
             name: result(m * float(np.sum(wts * terms[f"leak_{name}"])), "Q_l") for name in across}),
             "gland": result(m * mean["gland_leak"], "Q_l")},
-        port_reynolds=port_re, port_critical_reynolds=port_critical,
+        port_reynolds=port_re, port_critical_reynolds=port_critical, rotary_speed=Q_(omega, "rad/s").to("rpm"),
         mean_bulk_modulus=result(op.mean_bulk_modulus, "beta_e"),
         mean_exhaust_flow=result(m * mean["exhaust_flow"], "Q"),
         mean_compressibility_flow=result(m * mean["compressibility_flow"], "Q"),
