@@ -17,6 +17,7 @@ parts:
       - file: chapters/05_rotary_module
       - file: chapters/05a_drillstring
       - file: chapters/05b_assumptions
+      - file: chapters/05c_rotary_losses_mud
       - file: chapters/06_conclusions
   - caption: Sources
     chapters:

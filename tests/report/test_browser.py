@@ -112,10 +112,10 @@ def test_every_figure_image_is_present_and_decoded(site):
         for img in r["images"]:
             assert img["complete"] and img["width"] > 0 and img["height"] > 0, (name, img)
         total += len(r["images"])
-    # The 32 captioned figures of the chapters (1 + 3 + 11 + 4 + 5 + 5 + 2, and the verification chapter's gap
+    # The 36 captioned figures of the chapters (1 + 3 + 11 + 4 + 5 + 5 + 2 + 4, and the verification chapter's gap
     # regimes).
-    assert sum(r["figures"] for _, r in _each(site)) == 32
-    assert total >= 32
+    assert sum(r["figures"] for _, r in _each(site)) == 36
+    assert total >= 36
 
 
 def test_mathjax_typeset_every_formula(site):
@@ -144,8 +144,8 @@ def test_every_internal_reference_lands_on_its_target(site):
                 checked += 1
                 targets.add(anchor)
     assert checked >= 100, checked  # the equation, figure and section references
-    # Among them: every captioned figure (32) and the paper's equations the prose cites (18 of 25).
-    assert len({t for t in targets if t.startswith("fig-")}) >= 32
+    # Among them: every captioned figure (36) and the paper's equations the prose cites (18 of 25).
+    assert len({t for t in targets if t.startswith("fig-")}) >= 36
     assert len({t for t in targets if t.startswith("eq-")}) >= 18
 
 

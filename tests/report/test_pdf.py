@@ -20,7 +20,8 @@ CHAPTER_TITLES = {1: "Drill motor requirements", 2: "The reference PDM",
                   4: "The control-volume model of the axial motor",
                   5: "Verification and validation of the control-volume model", 6: "The rotary piston module",
                   7: "The motor on a drillstring",
-                  8: "What the assumptions decide, and a motor to order", 9: "Conclusions"}
+                  8: "What the assumptions decide, and a motor to order",
+                  9: "The rotary module with losses, and drilling mud", 10: "Conclusions"}
 
 
 def _squash(text: str) -> str:
@@ -109,12 +110,12 @@ def test_the_outline_names_every_page_of_the_table_of_contents_in_order(pdf, htm
     titles = [item["title"] for item in outline]
     expected = [_heading(article.find("h1")) for article in html_pages.values()]
     assert titles == ["Title page", "Contents", *expected]
-    assert [t for t in titles if re.match(r"\d\. ", t)] == [f"{n}. {t}" for n, t in CHAPTER_TITLES.items()]
+    assert [t for t in titles if re.match(r"\d+\. ", t)] == [f"{n}. {t}" for n, t in CHAPTER_TITLES.items()]
     starts = [item["page"] for item in outline]
     assert starts == sorted(starts) and len(set(starts[1:])) == len(starts) - 1
     # Each chapter's sections are listed under it, in order and numbered within the chapter.
     for item in outline:
-        m = re.match(r"(\d)\. ", item["title"])
+        m = re.match(r"(\d+)\. ", item["title"])
         if m:
             numbers = [s.split(" ")[0] for s, _ in item["sections"]]
             assert numbers == [f"{m.group(1)}.{i}." for i in range(1, len(numbers) + 1)], item["title"]

@@ -30,10 +30,12 @@ PANELS = {
 }
 
 
-def draw_figure14(model: MotorModel, run: Run, fig=None):
-    """Figure 14 (a-j) against rotor angle over one revolution; modules in colour, the motor in black."""
+def draw_figure14(model: MotorModel, run: Run, fig=None, follower: str = "piston"):
+    """Figure 14 (a-j) against rotor angle over one revolution; modules in colour, the motor in black. ``model`` is
+    any control-volume motor (the axial one; the rotary one, whose cam follower is the ``follower="ring"``)."""
     fig = fig or plt.figure(figsize=(12, 13))
     axes = dict(zip(PANELS, fig.subplots(5, 2, sharex=True).ravel(), strict=True))
+    labels = {**PANELS, "a": f"{follower} displacement z [in]"}
     th = run.theta
     c = model.module.cam
     phases = Motor(model.module, model.modules).phases
@@ -62,7 +64,7 @@ def draw_figure14(model: MotorModel, run: Run, fig=None):
     for key, ax in axes.items():
         deg_axis(ax)
         ax.set_title(f"({key})", loc="left", fontsize=9)
-        ax.set_ylabel(PANELS[key], fontsize=8)
+        ax.set_ylabel(labels[key], fontsize=8)
     for ax in (axes["i"], axes["j"]):
         ax.set_xlabel(r"rotor angle $\theta$ [deg]")
         ax.legend(fontsize=7, loc="lower right")
@@ -136,9 +138,9 @@ def draw_valve_study(study: dict[str, list[StudyRow]], fig=None):
     return fig
 
 
-def draw_performance(maps: dict, pdm_motor, fig=None):
-    """The axial motor in the PDM's Figure 3 format at each temperature: (a) speed against flow for several
-    differential pressures, (b) mean torque against differential pressure; the 288-56-3 for comparison."""
+def draw_performance(maps: dict, pdm_motor, fig=None, name: str = "axial motor"):
+    """A control-volume motor (``name``) in the PDM's Figure 3 format at each condition: (a) speed against flow for
+    several differential pressures, (b) mean torque against differential pressure; the 288-56-3 for comparison."""
     fig = fig or plt.figure(figsize=(12, 4.5))
     ax, bx = fig.subplots(1, 2)
     styles = ("-", "--", ":")
@@ -148,7 +150,7 @@ def draw_performance(maps: dict, pdm_motor, fig=None):
             ax.plot(mp["mean_supply_flow"].to("gpm").m[:, j], mp["rotary_speed"].to("rpm").m, ls=ls, color=f"C{j}",
                     label=f"{sigfig(dp)} psi, {label}")
         bx.plot(dps, mp["mean_torque"].to("ft*lbf").m.mean(axis=0), ls=ls, color="k", marker="o",
-                label=f"axial motor, {label}")
+                label=f"{name}, {label}")
     q = Q_(np.linspace(pdm_motor.flow_min.m, pdm_motor.flow_max.m, 20), "gpm")
     ax.plot(q.m, pdm_motor.speed(q, pdm_motor.operating_differential_pressure).to("rpm").m, color="0.5", lw=2,
             label=f"{pdm_motor.name} at {sigfig(pdm_motor.operating_differential_pressure.to('psi').m)} psi")
@@ -163,23 +165,24 @@ def draw_performance(maps: dict, pdm_motor, fig=None):
     return fig
 
 
-def performance_table(maps: dict):
-    """Per temperature and operating point: speed, flow, torque, the three efficiencies, and the numbers that decide
-    the laws there (the gaps' Reynolds numbers, the ports' jet Mach number)."""
+def performance_table(maps: dict, name: str = "axial motor", condition: str = "water", across: str = "piston"):
+    """Per condition (``maps``' keys, in the column ``condition``) and operating point: speed, flow, torque, the
+    three efficiencies, and the numbers that decide the laws there (the gaps' Reynolds numbers, the ports' jet Mach
+    number)."""
     records = []
     for label, mp in maps.items():
         for i, n in enumerate(mp["rotary_speed"].to("rpm").m):
             for j, dp in enumerate(mp["differential_pressure"].to("psi").m):
-                records.append({"water": label, "speed [rpm]": sigfig(n), "dp [psi]": sigfig(dp),
+                records.append({condition: label, "speed [rpm]": sigfig(n), "dp [psi]": sigfig(dp),
                                 "flow [gpm]": sigfig(mp["mean_supply_flow"].to("gpm").m[i, j], 3),
                                 "torque [ft·lbf]": sigfig(mp["mean_torque"].to("ft*lbf").m[i, j], 4),
                                 "volumetric": _eff(mp["volumetric_efficiency"][i, j], 3),
                                 "mechanical": _eff(mp["mechanical_efficiency"][i, j], 3),
                                 "overall": _eff(mp["efficiency"][i, j], 3),
-                                "Re piston / gland": f"{sigfig(mp['piston_reynolds'][i, j], 2)} / "
+                                f"Re {across} / gland": f"{sigfig(mp['piston_reynolds'][i, j], 2)} / "
                                                      f"{sigfig(mp['gland_reynolds'][i, j], 2)}",
                                 "jet Mach": sigfig(mp["port_mach"][i, j], 2)})
-    return markdown(pd.DataFrame(records), "Performance of the axial motor", index=False)
+    return markdown(pd.DataFrame(records), f"Performance of the {name}", index=False)
 
 
 def draw_gap_regimes(study: list[dict], transition: tuple[float, float], fig=None):
