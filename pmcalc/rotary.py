@@ -523,6 +523,14 @@ class RotaryMotorModel(ChamberMotor):
     Build with :meth:`from_data`; change with :meth:`with_` (which rebuilds the stroke and ports). ``rotary`` is
     the rotary module (its block diagram, at the stroke the ports leave); ``module`` the harmonic drive as the
     solve sees it.
+
+    >>> from pmcalc import Q_
+    >>> m = RotaryMotorModel.from_data()
+    >>> m.modules, m.rotary.chambers, round(m.displacement.to("in**3/turn").m, 2)
+    (2, 6, 54.01)
+    >>> run = m.simulate(Q_(200, "rpm"), Q_(2600, "psi"), Q_(2000, "psi"))
+    >>> round(run.mean_torque.to("ft*lbf").m), round(run.torque.min().to("ft*lbf").m), run.regime
+    (270, 205, 'motor')
     """
 
     rotary: RotaryModule
@@ -603,7 +611,10 @@ class RotaryMotorModel(ChamberMotor):
         L_b = module.parameters_si["L_b"]
         passage = float(arg(own["port_passage_length"], "port_passage_length", "L_l"))
         V_0 = n_b * (0.5 * (end + port_arc) * (r_2**2 - r_1**2) * L_b + A_total / n_b * passage)
-        values = {**own, **shared, "modules": n_mod}
+        # every design value after the overrides, and the overrides of the module and the ports themselves, so that
+        # with_ rebuilds the same motor with a change
+        given = {k: v for k, v in overrides.items() if k in module_keys or k == "port_area"}
+        values = {**own, **shared, **given, "modules": n_mod}
         return cls(rotary=module, modules=n_mod, port_area=Q_(A_total, "m**2").to("in**2"),
                    dead_volume=Q_(V_0, "m**3").to("in**3"), values=tuple(sorted(values.items())),
                    compression=overrides.get("compression", "isentropic"),
@@ -624,10 +635,9 @@ class RotaryMotorModel(ChamberMotor):
         """A copy with some design values changed, rebuilt from the data (the stroke, the ports and the dead
         volume follow the geometry)."""
         m = self.rotary
-        kept = {**{k: v for k, v in self._overrides.items() if k != "modules"},
-                "harmonics": m.harmonics, "blades": m.blades, "friction": m.friction,
-                "screw_friction": m.screw_friction, "law": m.law, "compression": self.compression,
-                "gap_law": self.gap_law, "fluid": self.fluid}
+        kept = {**{k: v for k, v in self._overrides.items() if k != "modules"}, "harmonics": m.harmonics,
+                "blades": m.blades, "friction": m.friction, "screw_friction": m.screw_friction, "law": m.law,
+                "compression": self.compression, "gap_law": self.gap_law, "fluid": self.fluid}
         for f in ("inner_radius", "outer_radius", "blade_length", "blade_thickness", "vane_thickness",
                   "screw_radius", "cam_radius", "ring_mass"):
             kept[f] = getattr(m, f)
@@ -666,11 +676,11 @@ class RotaryMotorModel(ChamberMotor):
                              f"axial force (valid range: below {sigfig(eta_ps * r_sp / lead)} for this screw)")
         E = float(arg(v["liner_modulus"], "liner_modulus", "E_y"))
         nu = float(number(_plain(v["liner_poisson"]), "liner_poisson", "nu_p", high=0.5))
-        beta = math.pi / m.harmonics
         return RotarySI(
             V_0=float(arg(self.dead_volume, "dead_volume", "V_0")),
+            # a module's ports cannot be larger than the end plate's annulus they are cut in
             A_max=float(arg(self.port_area, "port_area", "A_max", low=0.0, low_inclusive=True,
-                            high=n_b * (r_2**2 - r_1**2) * beta, high_inclusive=True)),
+                            high=math.pi * (r_2**2 - r_1**2), high_inclusive=True)),
             theta_r=float(arg(v["port_ramp"], "port_ramp", "theta_r")),
             theta_a=float(arg(v["valve_advance"], "valve_advance", "theta_a")),
             theta_o=float(arg(v["valve_overlap"], "valve_overlap", "theta_o")),

@@ -111,6 +111,12 @@ def test_with_rebuilds_the_stroke_and_ports(model):
     ratio = wider.rotary.parameters_si["alpha"] / model.rotary.parameters_si["alpha"]
     assert wider.port_area.m == pytest.approx(ratio * model.port_area.m, rel=1e-6)
     assert model.with_(modules=1).port_area.m == pytest.approx(model.port_area.m, rel=1e-12)
+    # a given port area and stroke are kept by with_
+    given = RotaryMotorModel.from_data(port_area=Q_(0.2, "in**2"), stroke=Q_(40, "deg"))
+    hot = given.with_(temperature=Q_(300, "degC"))
+    assert hot.port_area.to("in**2").m == pytest.approx(0.2, rel=1e-12)
+    assert hot.rotary.stroke.to("deg").m == pytest.approx(40, rel=1e-9)
+    assert hot.si.T_f == pytest.approx(573.15)
 
 
 def test_bad_input_names_the_parameter():

@@ -271,6 +271,19 @@ _EXTRA = [
     ("u_ring", r"\dot z_{ring}", "axial speed of the ring", "in/s", "m/s", "real", ""),
     ("T_r", "T_r", "torque on the rotor from a module or motor, signed (negative: the module absorbs torque)",
      "ft*lbf", "N*m", "real", "eq. 15's T for one module; the sum over the modules for a motor"),
+    # The rotary module's control volume and drilling mud as the power fluid (issue 18)
+    ("mu_tb", r"\mu_{tb}", "friction coefficient of the thrust bearings carrying the ring's force on the rotary piston",
+     "", "", "unit", ""),
+    ("mu_sp", r"\mu_{sp}", "friction coefficient of the ring's anti-rotation spline", "", "", "unit", ""),
+    ("eta_tb", r"\eta_{tb}", "efficiency of the rotary piston's thrust bearings", "", "", "eff", ""),
+    ("eta_sp", r"\eta_{sp}", "efficiency of the ring's anti-rotation spline", "", "", "eff", ""),
+    ("I_rp", "I_{RP}", "moment of inertia of the rotary piston (hub, blades, screw sleeve)", "lb*in**2", "kg*m**2",
+     "pos", ""),
+    ("tau_y", r"\tau_y", "yield stress (yield point) of a Bingham-plastic drilling mud", "lbf/ft**2", "Pa",
+     "nonneg", "API RP 13D reports it in lbf/100 ft^2"),
+    ("mu_p", r"\mu_p", "plastic viscosity of a Bingham-plastic drilling mud", "cP", "Pa*s", "pos", ""),
+    ("He", r"\mathrm{He}", "Hedstrom number, rho tau_y D^2 / mu_p^2", "", "", "nonneg", ""),
+    ("Re_c", r"\mathrm{Re}_c", "critical Reynolds number of a Bingham plastic (Hanks 1963)", "", "", "pos", ""),
 ]
 
 _RANGES = {
