@@ -19,8 +19,9 @@ the cam's pressure angle, the ball's Hertz contact stress on the cam and the rot
 motor's torque within their limits; no cavitation; the cam's ball inside the liner. Limits and lengths are in
 ``data/design.toml``.
 
-A second family, ``family="rotary"``, searches chapter 6's rotary modules (:func:`evaluate_rotary`); the rotary
-model has no leakage or throttling yet, so that family's efficiency is its mechanical one, an upper bound.
+A second family, ``family="rotary"``, searches chapter 6's rotary modules with the ports and end clearance of
+chapter 9, solved by their control volume (:func:`evaluate_rotary`): the same physics and the same overall
+efficiency as the axial family.
 """
 
 from __future__ import annotations
@@ -41,6 +42,7 @@ from .core.data import rock as data_rock
 from .core.quantities import arg
 from .core.units import Q_
 from .requirements import bit_torque_si
+from .strength import hertz_elliptic_si
 
 __all__ = ["Design", "ROTARY_VARIABLES", "Requirement", "VARIABLES", "data_variables", "design", "evaluate",
            "evaluate_rotary", "hertz_contact_si", "module_length_si", "requirement", "synthesize"]
@@ -93,7 +95,7 @@ class Design:
     it runs at, its length, overall efficiency, torque, the checks' values against their limits, and which
     constraint binds (the one nearest its limit)."""
 
-    model: object  # a MotorModel (axial), or a RotaryModule whose motor has ``modules`` of it (rotary)
+    model: object  # a MotorModel (axial) or a RotaryMotorModel (rotary)
     differential_pressure: pint.Quantity
     length: pint.Quantity
     efficiency: float
@@ -137,8 +139,8 @@ def evaluate(x: dict, req: Requirement, max_modules: int | None = None) -> Desig
     phi = float(cam.max_pressure_angle.to("rad").m)
     F_A = float(np.max(np.abs(run.module_force.to("N").m)))
     F_N = F_A / math.cos(phi) / _si("balls_per_module", "")
-    hertz = hertz_contact_si(F_N, _si("ball_diameter", "m") / 2, _si("groove_conformity", ""),
-                             _si("steel_modulus", "Pa"), _si("steel_poisson", ""))
+    hertz = float(hertz_elliptic_si(F_N, _si("ball_diameter", "m") / 2, _si("groove_conformity", ""),
+                                    _si("steel_modulus", "Pa"), _si("steel_poisson", "")))
     d_r = float(model.rotor_diameter.to("m").m)
     shear = 16 * torque / (math.pi * d_r**3)
     ball_room = (x["cam_radius"] + _si("ball_diameter", "m") / 2) / (float(model.liner_bore.to("m").m) / 2)
@@ -170,45 +172,55 @@ ROTARY_VARIABLES = {
 
 
 def evaluate_rotary(x: dict, req: Requirement, max_modules: int | None = None) -> Design:
-    """A rotary motor (``x``: :data:`ROTARY_VARIABLES` as SI floats): a module of n harmonics and n blades at its
-    packing stroke (chapter 6), at least two of them (the fewest that start from every angle) and as many as
-    meet the torque. Its efficiency is chapter 6's mechanical efficiency alone: the rotary model has no leakage
-    or throttling yet, so it is an upper bound, not comparable with the axial family's overall efficiency. Checks:
-    the torque, the module count, the harmonic drive's pressure angle, the ring's ball contact (the axial
-    family's balls and groove) and the hub's shear (a shaft of the chambers' inner diameter)."""
-    from .rotary import RotaryModule
+    """A rotary motor (``x``: :data:`ROTARY_VARIABLES` as SI floats): a module of n harmonics and n blades with the
+    end clearance and the ports of chapter 9 (sized at the requirement's speed), solved by its control volume
+    (:class:`pmcalc.rotary.RotaryMotorModel`) at the requirement's speed and temperature, at least two modules (the
+    fewest that start from every angle) and as many as meet the torque: its efficiency the overall one, as the
+    axial family's. Checks: the torque, the module count, the peak chamber pressure, the harmonic drive's pressure
+    angle, the ring's ball contact (the axial family's balls and groove, at the run's peak ring force), the hub's
+    shear (a shaft of the chambers' inner diameter) and cavitation."""
+    from .rotary import RotaryMotorModel
     max_modules = int(_si("max_modules", "")) if max_modules is None else max_modules
     n = int(round(x["harmonics"]))
     dp = x["differential_pressure"]
     try:
-        module = RotaryModule.from_data(harmonics=n, blades=n, blade_length=Q_(x["blade_length"], "m"))
-    except ValueError as exc:  # the blades do not fit, the screw locks: not a design
+        one = RotaryMotorModel.from_data(modules=1, harmonics=n, blades=n, blade_length=Q_(x["blade_length"], "m"),
+                                         temperature=Q_(req.temperature, "K"),
+                                         design_speed=Q_(req.rotary_speed, "rad/s"))
+    except ValueError as exc:  # the blades do not fit, the ports leave no stroke, the screw locks: not a design
         return Design(None, Q_(dp, "Pa").to("psi"), Q_(math.inf, "ft"), math.nan, Q_(0.0, "ft*lbf"),
                       {"geometry": math.inf}, f"geometry: {exc}", False, None, "rotary", 0)
-    t_module = float(module.torque_si(dp, req.rotary_speed))
+    exhaust = float(cv_design()["exhaust_pressure"].value.to("Pa").m)
+    run = one.simulate(Q_(req.rotary_speed, "rad/s"), Q_(exhaust + dp, "Pa"), Q_(exhaust, "Pa"), rtol=1e-5,
+                       periodic_tol=1e-4, points=361, warn=False)
+    t_module = float(run.mean_torque.to("N*m").m)
     modules = max(2, math.ceil(req.torque / t_module)) if t_module > 0 else max_modules + 1
     k = min(modules, max_modules)
+    model = one.with_(modules=k)
     torque = t_module * k
+    module = model.rotary
     phi = float(module.max_pressure_angle.to("rad").m)
-    F_A = dp * module.ring_module.piston_area_si
+    F_A = float(np.max(np.abs(run.module_force.to("N").m)))
     F_N = F_A / math.cos(phi) / _si("balls_per_module", "")
-    hertz = hertz_contact_si(F_N, _si("ball_diameter", "m") / 2, _si("groove_conformity", ""),
-                             _si("steel_modulus", "Pa"), _si("steel_poisson", ""))
+    hertz = float(hertz_elliptic_si(F_N, _si("ball_diameter", "m") / 2, _si("groove_conformity", ""),
+                                    _si("steel_modulus", "Pa"), _si("steel_poisson", "")))
     d_hub = 2 * module.parameters_si["r_1"]
     checks = {
         "torque": req.torque / torque if torque > 0 else math.inf,
         "modules": modules / max_modules,
+        "peak pressure": float(run.max_pressure.to("Pa").m) / _si("peak_pressure_limit", "Pa"),
         "pressure angle": phi / _si("pressure_angle_limit", "rad"),
         "contact stress": hertz / _si("contact_stress_limit", "Pa"),
         "shaft stress": 16 * torque / (math.pi * d_hub**3) / _si("shaft_stress_limit", "Pa"),
+        "cavitation": run.max_cavity_fraction / 0.01,
     }
-    eff = float(module.mechanical_efficiency())
-    feasible = all(v <= 1 for v in checks.values())
+    eff = run.efficiency
+    feasible = eff is not None and all(v <= 1 for v in checks.values())
     # a module: the blades, the ring's stroke twice (the screw and the harmonic drive's track), a ball and a valve
     length = k * (x["blade_length"] + 2 * module.ring_stroke_si + _si("ball_diameter", "m")
                   + _si("valve_length", "m")) + _si("end_length", "m")
-    return Design(module, Q_(dp, "Pa").to("psi"), Q_(length, "m").to("ft"), eff, Q_(torque, "N*m").to("ft*lbf"),
-                  checks, max(checks, key=checks.get), feasible, None, "rotary", k)
+    return Design(model, Q_(dp, "Pa").to("psi"), Q_(length, "m").to("ft"), math.nan if eff is None else float(eff),
+                  Q_(torque, "N*m").to("ft*lbf"), checks, max(checks, key=checks.get), feasible, run, "rotary", k)
 
 
 def hertz_contact_si(F: float, R: float, conformity: float, E: float, nu: float) -> float:
@@ -216,7 +228,9 @@ def hertz_contact_si(F: float, R: float, conformity: float, E: float, nu: float)
     cut in a flat track of the same steel: Hertz's circular contact at the equivalent radius R_e = sqrt(R_x R_y)
     (R_x = R along the track, R_y = R r_g / (r_g - R) across the groove; Greenwood 1997, within about 10 % for
     these ellipticities; Johnson, *Contact Mechanics*, sec. 4.2): p0 = (6 F E*^2 / (pi^3 R_e^2))^(1/3),
-    E* = E / (2 (1 - nu^2))."""
+    E* = E / (2 (1 - nu^2)). For a ball in a 0.52 groove it falls 21 % below the exact elliptical contact
+    (:func:`pmcalc.strength.hertz_elliptic_si`: 0.789 of it), more than Greenwood's 10 %; the checks of
+    :func:`evaluate` use the exact one, this approximation is kept for comparison."""
     r_g = conformity * 2 * R
     R_e = math.sqrt(R * R * r_g / (r_g - R))
     E_star = E / (2 * (1 - nu**2))
@@ -276,8 +290,8 @@ def synthesize(bit_diameter, rock, depth_of_cut, rotary_speed, temperature, *, m
     efficiency floor, the shortest feasible design found (a :class:`Design`; those that are dominated by
     another, or infeasible at every point tried, are left out), shortest first. ``rock`` is a name or key of
     ``data/rocks.csv``; ``executor`` any ``concurrent.futures.Executor``. ``family`` is "axial" (the
-    control-volume model's motor, :data:`VARIABLES`) or "rotary" (chapter 6's modules, :data:`ROTARY_VARIABLES`,
-    their efficiency the mechanical one: see :func:`evaluate_rotary`)."""
+    control-volume model's motor, :data:`VARIABLES`) or "rotary" (chapter 6's modules by their control volume,
+    :data:`ROTARY_VARIABLES`: see :func:`evaluate_rotary`)."""
     if family not in ("axial", "rotary"):
         raise ValueError(f"family = {family!r} is not one of 'axial' and 'rotary'")
     req = requirement(bit_diameter, rock, depth_of_cut, rotary_speed, temperature, margin=margin)

@@ -29,8 +29,16 @@ def test_the_hertz_contact_by_hand():
 
 def test_a_design_is_its_modules_re_solved():
     d = design.evaluate(DATA, REQ)
-    assert d.feasible and d.model.modules == 2  # 204 ft*lbf with the margin; one module makes 115
+    assert d.model.modules == 2  # 204 ft*lbf with the margin; one module makes 115
     run = d.model.simulate(Q_(200, "rpm"), Q_(2600, "psi"), Q_(2000, "psi"), warn=False)
+    # the data's design fails one check: its 3/8 in cam ball's exact elliptical Hertz pressure at the run's peak
+    # force exceeds the 3.5 GPa limit (the equivalent-radius approximation, 21 % lower, passed it)
+    from pmcalc.strength import hertz_elliptic_si
+    F_N = float(abs(run.module_force.to("N").m).max()) / math.cos(math.atan(1.5)) / 2
+    p0 = float(hertz_elliptic_si(F_N, Q_(0.1875, "in").to("m").m, 0.52, 200e9, 0.29))
+    assert d.checks["contact stress"] == pytest.approx(p0 / 3.5e9, rel=1e-3)
+    assert d.checks["contact stress"] > 1 and not d.feasible and d.binding == "contact stress"
+    assert design.hertz_contact_si(F_N, Q_(0.1875, "in").to("m").m, 0.52, 200e9, 0.29) < 3.5e9
     assert d.torque.to("ft*lbf").m == pytest.approx(run.mean_torque.to("ft*lbf").m, rel=1e-4)
     assert d.efficiency == pytest.approx(run.efficiency, rel=1e-3)
     assert d.checks["torque"] == pytest.approx(REQ.torque / run.mean_torque.to("N*m").m, rel=1e-4)
@@ -65,15 +73,22 @@ def test_bad_input_names_the_parameter():
 
 
 def test_the_rotary_family():
-    from pmcalc.rotary import RotaryModule
+    from pmcalc.rotary import RotaryModule, RotaryMotorModel
     req = design.requirement(Q_(4.75, "in"), "sierra_white", Q_(0.1, "in/rev"), Q_(150, "rpm"), Q_(20, "degC"))
     x = {"harmonics": 3, "blade_length": Q_(2, "in").to("m").m, "differential_pressure": Q_(600, "psi").to("Pa").m}
     d = design.evaluate_rotary(x, req)
-    module = RotaryModule.from_data(harmonics=3, blades=3, blade_length=Q_(2, "in"))
-    t = module.torque_si(x["differential_pressure"], req.rotary_speed)
+    # one module with chapter 9's ports (sized at the requirement's speed) by its control volume
+    one = RotaryMotorModel.from_data(modules=1, harmonics=3, blades=3, blade_length=Q_(2, "in"),
+                                     design_speed=Q_(150, "rpm"))
+    run = one.simulate(Q_(150, "rpm"), Q_(2600, "psi"), Q_(2000, "psi"), rtol=1e-5, periodic_tol=1e-4, points=361)
+    t = run.mean_torque.to("N*m").m
     assert d.family == "rotary" and d.modules == max(2, math.ceil(req.torque / t))
-    assert d.torque.to("N*m").m == pytest.approx(d.modules * t, rel=1e-12)
-    assert d.efficiency == pytest.approx(module.mechanical_efficiency(), rel=1e-12)  # chapter 6's, lossless
+    assert d.torque.to("N*m").m == pytest.approx(d.modules * t, rel=1e-9)
+    assert d.model.modules == d.modules and d.model.port_area == one.port_area
+    assert d.efficiency == pytest.approx(run.efficiency, rel=1e-9)  # the overall one, as the axial family's
+    # below chapter 6's lossless block diagram's mechanical efficiency, an upper bound
+    block = RotaryModule.from_data(harmonics=3, blades=3, blade_length=Q_(2, "in"))
+    assert d.efficiency < block.mechanical_efficiency()
     # two modules at least, even where one would make the torque (they start from every angle)
     small = design.requirement(Q_(3, "in"), "berea", Q_(0.01, "in/rev"), Q_(150, "rpm"), Q_(20, "degC"))
     assert design.evaluate_rotary(x, small).modules == 2

@@ -5,7 +5,7 @@ was computed from the current data files, by their hash).
 
 For each requirement case at 20 C and at 300 C: the Pareto set of length against efficiency
 (:func:`pmcalc.design.synthesize`) and the data's own design evaluated against the same requirement; and the
-rotary family's designs for each case (its efficiency the mechanical one: the rotary model has no losses yet).
+rotary family's designs for each case, by the rotary module's control volume (its overall efficiency, as the axial).
 """
 
 from __future__ import annotations
@@ -28,8 +28,11 @@ CASES = {
 }
 TEMPERATURES = {"20 C": Q_(20, "degC"), "300 C": Q_(300, "degC")}
 FLOORS = (0.6, 0.7, 0.75, 0.8, 0.85)
+#: The rotary family's floors: its overall efficiency, with the leakage past its blades, lies below the axial's.
+ROTARY_FLOORS = [0.2, 0.3, 0.4, 0.5, 0.6]
 SETTINGS = {"maxiter": 20, "popsize": 6, "seed": 0}
-FILES = ("axial_module.toml", "control_volume.toml", "design.toml", "rocks.csv", "rotary_module.toml")
+FILES = ("axial_module.toml", "control_volume.toml", "design.toml", "rocks.csv", "rotary_module.toml",
+         "rotary_control_volume.toml")
 
 
 def inputs_hash() -> str:
@@ -45,7 +48,8 @@ def _rotary_record(d: design.Design) -> dict:
     m = d.model
     return {"length_ft": d.length.to("ft").m, "efficiency": d.efficiency, "torque_ftlbf": d.torque.to("ft*lbf").m,
             "differential_pressure_psi": d.differential_pressure.to("psi").m, "modules": d.modules,
-            "harmonics": m.harmonics, "blades": m.blades, "blade_length_in": m.blade_length.to("in").m,
+            "harmonics": m.rotary.harmonics, "blades": m.rotary.blades,
+            "blade_length_in": m.rotary.blade_length.to("in").m,
             "binding": d.binding, "checks": d.checks, "feasible": d.feasible}
 
 
@@ -63,7 +67,8 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--workers", type=int, default=2)
     args = parser.parse_args()
-    out = {"script": "tools/synthesis_study.py", "inputs_hash": inputs_hash(), "floors": FLOORS, **SETTINGS,
+    out = {"script": "tools/synthesis_study.py", "inputs_hash": inputs_hash(), "floors": FLOORS,
+           "rotary_floors": ROTARY_FLOORS, **SETTINGS,
            "cases": {}, "rotary": {}}
     with ProcessPoolExecutor(args.workers) as pool:
         for label, (bit, rock, depth, speed) in CASES.items():
@@ -78,15 +83,14 @@ def main():
                     "front": [_record(d) for d in front], "data_design": _record(data),
                     "seconds": round(time.perf_counter() - t0, 1)}
                 print(f"{label}, {tlabel}: {len(front)} designs in {time.perf_counter() - t0:.0f} s")
-            # the rotary family: quasi-static and without losses, so the temperature does not enter it
-            t0 = time.perf_counter()
-            front = design.synthesize(bit, rock, depth, speed, TEMPERATURES["20 C"], floors=FLOORS, executor=pool,
-                                      family="rotary", **SETTINGS)
-            req = design.requirement(bit, rock, depth, speed, TEMPERATURES["20 C"])
-            out["rotary"][label] = {"required_torque_ftlbf": Q_(req.torque, "N*m").to("ft*lbf").m,
-                                    "front": [_rotary_record(d) for d in front],
-                                    "seconds": round(time.perf_counter() - t0, 1)}
-            print(f"{label}, rotary family: {len(front)} designs in {time.perf_counter() - t0:.0f} s")
+                # the rotary family, by its control volume on the same physics (chapter 9)
+                t0 = time.perf_counter()
+                front = design.synthesize(bit, rock, depth, speed, temperature, floors=ROTARY_FLOORS, executor=pool,
+                                          family="rotary", **SETTINGS)
+                out["rotary"][f"{label}, {tlabel}"] = {"required_torque_ftlbf": Q_(req.torque, "N*m").to("ft*lbf").m,
+                                                       "front": [_rotary_record(d) for d in front],
+                                                       "seconds": round(time.perf_counter() - t0, 1)}
+                print(f"{label}, {tlabel}, rotary family: {len(front)} designs in {time.perf_counter() - t0:.0f} s")
     OUT.write_text(json.dumps(out, indent=1) + "\n")
     print(f"wrote {OUT}")
 
