@@ -42,7 +42,7 @@ from .core.data import rock as data_rock
 from .core.quantities import arg
 from .core.units import Q_
 from .requirements import bit_torque_si
-from .strength import hertz_elliptic_si
+from .strength import hertz_elliptic_si, materials, torsion_shear_si
 
 __all__ = ["Design", "ROTARY_VARIABLES", "Requirement", "VARIABLES", "data_variables", "design", "evaluate",
            "evaluate_rotary", "hertz_contact_si", "module_length_si", "requirement", "synthesize"]
@@ -177,8 +177,9 @@ def evaluate_rotary(x: dict, req: Requirement, max_modules: int | None = None) -
     (:class:`pmcalc.rotary.RotaryMotorModel`) at the requirement's speed and temperature, at least two modules (the
     fewest that start from every angle) and as many as meet the torque: its efficiency the overall one, as the
     axial family's. Checks: the torque, the module count, the peak chamber pressure, the harmonic drive's pressure
-    angle, the ring's ball contact (the axial family's balls and groove, at the run's peak ring force), the hub's
-    shear (a shaft of the chambers' inner diameter) and cavitation."""
+    angle, the balls' contact (the axial family's balls and groove: the ring's at the run's peak ring force and the
+    power screw's at its peak chamber difference, the worse of the two), the rotor's shear under the motor's torque
+    (inside the hub: 2 r_1 less the hub's wall of ``data/strength.toml``) and cavitation."""
     from .rotary import RotaryMotorModel
     max_modules = int(_si("max_modules", "")) if max_modules is None else max_modules
     n = int(round(x["harmonics"]))
@@ -199,19 +200,28 @@ def evaluate_rotary(x: dict, req: Requirement, max_modules: int | None = None) -
     model = one.with_(modules=k)
     torque = t_module * k
     module = model.rotary
+    si = module.parameters_si
     phi = float(module.max_pressure_angle.to("rad").m)
     F_A = float(np.max(np.abs(run.module_force.to("N").m)))
     F_N = F_A / math.cos(phi) / _si("balls_per_module", "")
-    hertz = float(hertz_elliptic_si(F_N, _si("ball_diameter", "m") / 2, _si("groove_conformity", ""),
-                                    _si("steel_modulus", "Pa"), _si("steel_poisson", "")))
-    d_hub = 2 * module.parameters_si["r_1"]
+    ball = (_si("ball_diameter", "m") / 2, _si("groove_conformity", ""), _si("steel_modulus", "Pa"),
+            _si("steel_poisson", ""))
+    hertz = float(hertz_elliptic_si(F_N, *ball))
+    # the power screw's ball: the rotary piston's torque at the cycle's largest chamber difference over
+    # r_ps sin(lambda) and the screw's balls (pmcalc.strength.rotary_checks)
+    P = run.chamber_pressure.to("Pa").m
+    T_RP = si["n_b"] * module.blade_area_si * module.pressure_centroid_si * float(np.max(np.abs(P[0] - P[1])))
+    screw = float(hertz_elliptic_si(T_RP / (si["r_ps"] * math.sin(si["lambda_ps"]))
+                                    / float(materials()["screw_balls"].value.m), *ball))
+    # the motor's torque on the rotor inside the hub (its diameter 2 r_1 less the hub's wall, data/strength.toml)
+    d_rotor = 2 * si["r_1"] - 2 * float(materials()["hub_wall"].value.to("m").m)
     checks = {
         "torque": req.torque / torque if torque > 0 else math.inf,
         "modules": modules / max_modules,
         "peak pressure": float(run.max_pressure.to("Pa").m) / _si("peak_pressure_limit", "Pa"),
         "pressure angle": phi / _si("pressure_angle_limit", "rad"),
-        "contact stress": hertz / _si("contact_stress_limit", "Pa"),
-        "shaft stress": 16 * torque / (math.pi * d_hub**3) / _si("shaft_stress_limit", "Pa"),
+        "contact stress": max(hertz, screw) / _si("contact_stress_limit", "Pa"),
+        "shaft stress": float(torsion_shear_si(torque, d_rotor)) / _si("shaft_stress_limit", "Pa"),
         "cavitation": run.max_cavity_fraction / 0.01,
     }
     eff = run.efficiency

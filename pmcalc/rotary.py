@@ -751,6 +751,11 @@ class RotaryMotorModel(ChamberMotor):
         return self.rotary.ring_mass_si + self.rotary_inertia_mass_si
 
     @property
+    def port_count(self) -> int:
+        """Each of the n_b chambers of a kind has its own port: A_max is shared by n_b slots."""
+        return self.rotary.blades
+
+    @property
     def chain_efficiency(self) -> float:
         """eta_ps eta_tb eta_sp: the power screw, the thrust bearings and the spline, in the motoring direction."""
         si = self.si

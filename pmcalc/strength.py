@@ -460,8 +460,8 @@ def rotary_checks(module, modules, differential_pressure, exhaust_pressure, peak
     - **power screw ball contact**: the rotary piston's torque T_RP = n_b dp A_b r_b drives the screw with the
       tangential force F_t = T_RP / r_ps; the track's normal leans from the axis by the lead angle lambda
       (measured from the transverse plane: S = r_ps tan(lambda) alpha), so F_t = N sin(lambda) and
-      N = T_RP / (r_ps sin lambda) over the balls, the same ball and groove as the harmonic drive (friction,
-      which lowers N, left out);
+      N = T_RP / (r_ps sin lambda) over the screw's balls (``screw_balls``, data/strength.toml), the same ball
+      and groove as the harmonic drive (friction, which lowers N, left out);
     - **rotor torsion**: the peak rotor torque of the ``modules`` phased modules over a revolution (quasi-static,
       :func:`pmcalc.rotary.motor_stats`), or ``peak_torque``, on a solid rotor of 2 r_1 - 2 ``hub_wall``
       (``data/strength.toml``: rotary_module.toml's hub surrounds the rotor; the flow passages are taken in the
@@ -481,6 +481,7 @@ def rotary_checks(module, modules, differential_pressure, exhaust_pressure, peak
     allow = _allowables(geothermal, safety_factor, shaft_yield)
     si, d_rotor = _rotary_geometry(module)
     balls = _b("balls_per_module")
+    screw_balls = _m("screw_balls")  # data/strength.toml: the screw's own
     phi = float(module.max_pressure_angle.to("rad").m)
     lam = si["lambda_ps"]
     F_A = (dp * module.ring_module.piston_area_si if peak_force is None
@@ -504,8 +505,8 @@ def rotary_checks(module, modules, differential_pressure, exhaust_pressure, peak
     return [
         _contact_check("harmonic drive ball contact", F_A / math.cos(phi) / balls, allow, contact,
                        f"ring force {_lbf(F_A)} / cos {sigfig(math.degrees(phi))} deg / {balls:g} balls"),
-        _contact_check("power screw ball contact", T_RP / (si["r_ps"] * math.sin(lam)) / balls, allow, contact,
-                       f"T_RP / (r_ps sin {sigfig(math.degrees(lam))} deg) / {balls:g} balls"),
+        _contact_check("power screw ball contact", T_RP / (si["r_ps"] * math.sin(lam)) / screw_balls, allow,
+                       contact, f"T_RP / (r_ps sin {sigfig(math.degrees(lam))} deg) / {screw_balls:g} balls"),
         _torsion_check("rotor torsion", T, d_rotor, 0.0, allow, t_what),
         _torsion_check("rotary piston hub torsion", T_RP, 2 * si["r_1"], d_rotor, allow,
                        "the rotary piston's T_RP"),

@@ -129,7 +129,7 @@ def test_bad_input_names_the_parameter():
 
 
 def test_the_bingham_gap_is_the_plug_flow_solution():
-    g = Gap(0.05, Q_(0.001, "in").to("m").m, Q_(0.1875, "in").to("m").m, 0.0, "regimes")
+    g = Gap(0.05, Q_(0.001, "in").to("m").m, Q_(0.1875, "in").to("m").m, 0.0, "laminar")
     rho, mu, tau = 1200.0, 0.015, 5.0
     dp = np.array([-3e6, -1e5, 0.0, 1e3, 5e4, 3e5, 3e6])
     exact = bingham_slot_flow_si(dp, g.width, g.clearance, g.length, mu, tau)
@@ -140,12 +140,39 @@ def test_the_bingham_gap_is_the_plug_flow_solution():
     assert g.flow_si(np.array([1.01 * a]), rho, mu, tau)[0] > 0.0
 
 
-def test_the_mud_at_zero_yield_is_newtonian_in_the_gap():
-    g = Gap(0.05, Q_(0.001, "in").to("m").m, Q_(0.1875, "in").to("m").m, 0.0, "laminar")
-    dp = np.linspace(-2e6, 2e6, 9)
-    newtonian = g.flow_si(dp, 1200.0, 0.015)
-    assert np.allclose(g.flow_si(dp, 1200.0, 0.015, 1e-12), newtonian, rtol=1e-9, atol=1e-18)
-    assert np.allclose(newtonian, g.width * g.clearance**3 * dp / (12 * 0.015 * g.length), rtol=1e-12)
+def test_the_plug_flow_law_is_the_integral_of_its_velocity_profile():
+    # Independent of the closed form: the Bingham slot's velocity profile (a plug of half-width y_p = tau / G in the
+    # middle, G = dp / L; outside it mu u' = -(G y - tau)), integrated across the gap by quadrature.
+    from scipy.integrate import quad
+    W, h, L, mu, tau = 0.05, 2.5e-5, 4.8e-3, 0.015, 5.0
+    for dp in (5e3, 5e4, 3e5):
+        G = dp / L
+        y_p = min(tau / G, h / 2)
+
+        def u(y, G=G, y_p=y_p):  # the velocity at y from the mid-plane (symmetric)
+            y = max(abs(y), y_p)
+            return (G / (2 * mu)) * ((h / 2) ** 2 - y**2) - (tau / mu) * (h / 2 - y)
+        q = 2 * W * quad(u, 0.0, h / 2, points=[y_p], epsabs=0, epsrel=1e-12)[0]
+        assert bingham_slot_flow_si(dp, W, h, L, mu, tau) == pytest.approx(q, rel=1e-9)
+
+
+def test_the_bingham_gap_keeps_the_entrance_and_exit_loss():
+    # the "regimes" law: dp = y + K_g rho u^2 / 2, y the friction's share through the plug flow
+    from scipy.optimize import brentq
+
+    from pmcalc.equations.gap_flow import K_ENTRANCE_EXIT
+    g = Gap(0.05, Q_(0.002, "in").to("m").m, Q_(0.1875, "in").to("m").m, 0.0, "regimes")
+    rho, mu, tau = 1200.0, 0.003, 5.0
+    for dp in (3e4, 1e6, 4e6):
+        q = float(g.flow_si(np.array([dp]), rho, mu, tau)[0])
+        y = brentq(lambda y, q=q: bingham_slot_flow_si(y, g.width, g.clearance, g.length, mu, tau) - q,
+                   2 * tau * g.length / g.clearance, dp, xtol=1e-9 * dp, rtol=1e-14)
+        u = q / (g.width * g.clearance)
+        assert y + K_ENTRANCE_EXIT * rho * u**2 / 2 == pytest.approx(dp, rel=1e-8)
+    # and at a vanishing yield stress it is the Newtonian regimes law in its laminar range (Re < 500)
+    dp = np.linspace(-2e5, 2e5, 9)
+    assert np.all(g.reynolds_si(dp, rho, mu) < 500)
+    assert np.allclose(g.flow_si(dp, rho, mu, 1e-12), g.flow_si(dp, rho, mu), rtol=1e-9, atol=1e-18)
 
 
 def test_both_motors_run_on_mud():
@@ -157,17 +184,20 @@ def test_both_motors_run_on_mud():
         assert abs(r.energy_balance) < 1e-4
         assert all(v == "laminar" for v in r.gap_regimes.values())
         assert r.port_reynolds > r.port_critical_reynolds  # the orifice law's turbulent jets
-    # the mud's plastic viscosity (15 cP) and yield stress leak far less than water: the volumetric efficiency rises
+    # the mud's plastic viscosity (15 cP) leaks far less than water: the volumetric efficiencies rise
     assert axial.volumetric_efficiency > water.volumetric_efficiency
+    rotary_water = RotaryMotorModel.from_data().simulate(N, PS, PE)
+    assert rotary.volumetric_efficiency > rotary_water.volumetric_efficiency + 0.2
 
 
 def test_a_mud_at_zero_yield_point_is_the_newtonian_fluid():
     newtonian = DrillingMud("n", 1200.0, 0.015, 0.0, 2650.0, 5e10, 473.15)
     tiny = DrillingMud("t", 1200.0, 0.015, 1e-9, 2650.0, 5e10, 473.15)
-    a = MotorModel.from_data(fluid=newtonian, gap_law="laminar").simulate(N, PS, PE)
-    b = MotorModel.from_data(fluid=tiny, gap_law="laminar").simulate(N, PS, PE)
-    assert b.mean_torque.m == pytest.approx(a.mean_torque.m, rel=1e-6)
-    assert b.mean_supply_flow.m == pytest.approx(a.mean_supply_flow.m, rel=1e-6)
+    for law in ("laminar", "regimes"):
+        a = MotorModel.from_data(fluid=newtonian, gap_law=law).simulate(N, PS, PE)
+        b = MotorModel.from_data(fluid=tiny, gap_law=law).simulate(N, PS, PE)
+        assert b.mean_torque.m == pytest.approx(a.mean_torque.m, rel=1e-6)
+        assert b.mean_supply_flow.m == pytest.approx(a.mean_supply_flow.m, rel=1e-6)
 
 
 def test_the_mud_is_refused_past_its_temperature():

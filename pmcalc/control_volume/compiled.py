@@ -84,21 +84,45 @@ def openings(phi, start, end, ramp, period):
 
 
 @njit(cache=True)
+def _bingham(g, a, k, dp):
+    """(Q, dQ/d dp) of a Bingham plastic's gap: y + k Q(y)^2 = |dp| for the friction's share y, Q(y) the
+    Buckingham-Reiner slot flow. F(y) = y + k Q^2 - |dp| is increasing and convex on [a, |dp|], so Newton's
+    method from the right converges monotonically; it starts from the larger of the root for a Newtonian fluid
+    (a lower bound: Q(y) <= g y) and a."""
+    d = abs(dp)
+    if d <= a:
+        return 0.0, 0.0
+    if k == 0.0:
+        y = d
+    else:
+        kg = k * g * g
+        y = max(a, 2 * d / (1 + math.sqrt(1 + 4 * kg * d)))  # the Newtonian k g^2 y^2 + y = d
+        for _ in range(100):
+            x = a / y
+            q = g * y * (1 - 1.5 * x + 0.5 * x * x * x)
+            f = y + k * q * q - d
+            step = f / (1 + 2 * k * q * g * (1 - x * x * x))
+            y = min(d, max(a, y - step))
+            if abs(step) <= 1e-13 * d:
+                break
+    x = a / y
+    q = g * y * (1 - 1.5 * x + 0.5 * x * x * x)
+    dq = g * (1 - x * x * x)  # dQ/dy; dp = y + k Q^2 gives dQ/d dp = dQ/dy / (1 + 2 k Q dQ/dy)
+    slope = dq / (1 + 2 * k * q * dq)
+    return (q if dp >= 0 else -q), slope
+
+
+@njit(cache=True)
 def gap(p, o, lr, sl, dp):
     """(Q, dQ/d dp) of a gap whose constants start at p[o] (kx, kq, lam, K, u0, h, x_low, mode); for a Bingham
-    plastic (mode GAP_BINGHAM) p[o] is the laminar conductance g and p[o + 1] the yield's pressure difference a:
-    Q = g dp (1 - 3/2 a/dp + 1/2 (a/dp)^3) above a, none below (Buckingham-Reiner; dQ/d dp = g (1 - (a/dp)^3))."""
+    plastic (mode GAP_BINGHAM) p[o] is the laminar conductance g, p[o + 1] the yield's pressure difference a and
+    p[o + 2] the entrance and exit loss k = K_g rho / (2 (W_g c_r)^2): the friction's share y of dp passes
+    Q = g y (1 - 3/2 a/y + 1/2 (a/y)^3) above a, none below (Buckingham-Reiner), and dp = y + k Q^2, solved for y."""
     mode = p[o + 7]
     if mode == GAP_SHUT:
         return 0.0, 0.0
     if mode == GAP_BINGHAM:
-        d = abs(dp)
-        a = p[o + 1]
-        if d <= a:
-            return 0.0, 0.0
-        x = a / d
-        q = p[o] * d * (1 - 1.5 * x + 0.5 * x * x * x)
-        return (q if dp >= 0 else -q), p[o] * (1 - x * x * x)
+        return _bingham(p[o], p[o + 1], p[o + 2], dp)
     kx, kq, lam, K = p[o], p[o + 1], p[o + 2], p[o + 3]
     if mode == GAP_LAMINAR:
         g = kq * kx / lam

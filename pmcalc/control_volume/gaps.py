@@ -17,9 +17,12 @@ of the gap: Buckingham and Reiner's laminar slot flow Q = g dp (1 - 3/2 a/dp + 1
 laminar conductance at mu_p (Bird, Stewart and Lightfoot, *Transport Phenomena*, problem 2B.7; Bourgoyne et al.,
 *Applied Drilling Engineering*, 1986, sec. 4.4, the slot approximation of a narrow annulus). It holds while
 the gap's Reynolds number stays below Hanks' (1963) critical one at its Hedstrom number
-(:func:`pmcalc.fluid.hanks_critical_reynolds`, :meth:`Gap.bingham_critical_reynolds`): the report computes both
-at every operating point (mud gaps of a thousandth of an inch stay far below it). The eccentricity's
-Newtonian factor (1 + 3/2 e^2) is kept as an approximation, and the entrance loss left out (both assumed).
+(:func:`pmcalc.fluid.hanks_critical_reynolds`, :meth:`Gap.bingham_critical_reynolds`; Hanks' criterion is for
+pipes, applied here on the gap's hydraulic diameter, an approximation): the report computes both at every
+operating point. The entrance and exit loss of the ``"regimes"`` law is kept, dp = y + K_g rho u^2 / 2 with the
+friction's share y through the plug flow (solved by Newton's method in the compiled kernel), so that the mud at a
+vanishing yield stress is the Newtonian fluid of the same law in its laminar range; the eccentricity's Newtonian
+factor (1 + 3/2 e^2) is kept as an approximation (assumed).
 """
 
 from __future__ import annotations
@@ -114,7 +117,8 @@ class Gap:
         if tau_y > 0:
             empty = np.zeros(2)
             threshold = 2 * tau_y * self.length / self.clearance
-            return np.array([kq * kx / lam, threshold, 0.0, 0.0, 0.0, 1.0, 0.0, GAP_BINGHAM]), empty, empty
+            loss = K * rho / (2 * (self.width * self.clearance) ** 2)  # K_g rho u^2 / 2 with u = Q / (W_g c_r)
+            return np.array([kq * kx / lam, threshold, loss, 0.0, 0.0, 1.0, 0.0, GAP_BINGHAM]), empty, empty
         if self.law == "laminar":
             empty = np.zeros(2)
             return np.array([kx, kq, lam, K, 0.0, 1.0, 0.0, GAP_LAMINAR]), empty, empty

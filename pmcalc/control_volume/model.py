@@ -176,6 +176,12 @@ class ChamberMotor:
         """The mass the cam accelerates (kg): the piston's, or the ring's with the rotary piston's reflected."""
         return self.module.piston_mass_si
 
+    @property
+    def port_count(self) -> int:
+        """The ports a lumped chamber's open area ``A_max`` is shared by (one for the axial module's valve; the
+        rotary module's n_b chambers of a kind have one each): the jets' diameter is that of one port."""
+        return 1
+
     def cam_force_si(self, th, P_A, P_B, omega):
         """(F_A on the cam follower, F_A without the losses before the cam) at angles th: eq. (11),
         A (P_A - P_B) - m zddot, both (the axial piston pushes the cam directly)."""

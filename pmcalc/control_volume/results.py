@@ -258,7 +258,7 @@ def evaluate(model, op, sol, panels: int, points: int | None = None) -> Run:
             regimes[name] = gap_regime(float(gap.laminar_equivalent(re)))
     # The ports' jets: eq. (25) is the turbulent orifice, which holds far above the laminar range (Re on the open
     # port's equivalent diameter; for a mud, on its plastic viscosity, against Hanks' critical value).
-    d_port = math.sqrt(4 * max(model.si.A_max, 1e-30) / math.pi)
+    d_port = math.sqrt(4 * max(model.si.A_max, 1e-30) / (math.pi * model.port_count))
     port_re = float(op.rho * np.max(terms["jet"]) * d_port / op.mu)
     port_critical = float(hanks_critical_reynolds(hedstrom_number_si(op.rho, op.yield_stress, op.mu, d_port)))
     p_min = min(terms["P_A"].min(), terms["P_B"].min())

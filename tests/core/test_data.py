@@ -109,7 +109,7 @@ def test_every_assumed_number_has_a_plausible_range(tmp_path):
     from pathlib import Path
 
     from pmcalc.core.data import data_dir
-    counts = {"harmonics", "swash_pistons", "blades", "max_modules", "balls_per_module", "modules"}
+    counts = {"harmonics", "swash_pistons", "blades", "max_modules", "balls_per_module", "modules", "screw_balls"}
     missing = []
     for f in sorted(glob.glob(str(data_dir() / "*.toml"))):
         for name, q in load_parameters(Path(f).name).items():

@@ -121,6 +121,9 @@ def test_summaries_and_citations_rendered(book_html):
     assert "Ishigami at N = 2048" in text and "Figure summary" in text and "The designs of the fronts" in text
     assert "Saltelli" in text and "Haimes" in text
     text = page(book_html, CHAPTERS[9])
+    assert "Rotary Figure 14 summary" in text and "Strength checks at the control volume" in text
+    assert "Both motors fed 60 gpm" in text and "Hanks" in text and "Buckingham" in text
+    text = page(book_html, CHAPTERS[10])
     assert "5-95 %" in text and "Confirmed" in text and "Qualified" in text and "Largest bit each motor turns" in text
 
 

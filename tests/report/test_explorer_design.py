@@ -21,7 +21,9 @@ def _record(x: dict) -> dict:
 def fronts(tmp_path):
     path = tmp_path / "synthesis.json"
     data = design.data_variables()
-    faster = design.data_variables(Q_(900, "psi"))
+    # at 400 psi the data's module meets the default requirement within every limit (its 600 psi fails the ball's
+    # contact stress, chapter 9)
+    faster = design.data_variables(Q_(400, "psi"))
     cases = {"a case, 20 C": {"front": [_record(faster), _record(data)]}, "a case, 300 C": {"front": [_record(faster)]}}
     path.write_text(json.dumps({"cases": cases}))
     return path
@@ -30,7 +32,7 @@ def fronts(tmp_path):
 def test_candidates_are_each_design_once(fronts):
     found = candidates(fronts)
     assert [label for label, _ in found] == ["the data's design", "a case, 20 C, design 1"]
-    assert found[1][1]["differential_pressure"] == pytest.approx(Q_(900, "psi").to("Pa").m)
+    assert found[1][1]["differential_pressure"] == pytest.approx(Q_(400, "psi").to("Pa").m)
 
 
 def test_the_shortest_feasible_candidate_is_chosen(fronts):

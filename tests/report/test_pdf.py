@@ -131,7 +131,7 @@ def test_each_chapter_starts_on_the_page_its_bookmark_points_at(pdf):
 
 def _chapter_ranges(pdf):
     """{chapter number: range of its PDF pages}."""
-    starts = [(int(m.group(1)), item["page"]) for item in pdf["outline"] if (m := re.match(r"(\d)\. ", item["title"]))]
+    starts = [(int(m.group(1)), item["page"]) for item in pdf["outline"] if (m := re.match(r"(\d+)\. ", item["title"]))]
     ends = [item["page"] for item in pdf["outline"]] + [len(pdf["pages"])]
     out = {}
     for n, start in starts:
@@ -163,8 +163,8 @@ def test_every_figure_caption_is_in_the_pdf_with_its_figure_on_the_same_page(pdf
             top = hits[0]["captions"][start]
             assert any(bottom <= top + 1 for _, bottom in hits[0]["images"]), (label, hits[0]["number"])
             captions += 1
-    assert captions == 32  # 24 in chapters 1-6, the verification chapter's one, the drillstring chapter's 5 and
-    # the assumptions chapter's 2
+    assert captions == 36  # 24 in chapters 1-6, the verification chapter's one, the drillstring chapter's 5, the
+    # assumptions chapter's 2 and the rotary control volume's 4
 
 
 def test_every_labelled_equation_is_typeset_with_its_number_in_its_chapter(pdf, html_pages):
