@@ -22,6 +22,7 @@ from dataclasses import dataclass
 import pint
 
 from .control_volume import ChamberMotor, Run, SolverError
+from .control_volume.results import PORT_MACH_LIMIT
 from .core.quantities import arg
 from .core.units import Q_, sigfig
 
@@ -76,7 +77,7 @@ class FluidRow:
             return False
         mud = self.fluid != "water"
         gaps = all(v == "laminar" for v in r.gap_regimes.values()) if mud else True
-        return gaps and r.port_reynolds > r.port_critical_reynolds and r.port_mach < 0.3
+        return gaps and r.port_reynolds > r.port_critical_reynolds and r.port_mach < PORT_MACH_LIMIT
 
 
 def _one(args):

@@ -38,7 +38,7 @@ import sympy as sp
 from . import requirements as req
 from .axial_module import AT_REST, AxialModule, Motor, grid_si
 from .control_volume.gaps import Gap
-from .control_volume.model import ChamberMotor
+from .control_volume.model import SHARED_SI_KEYS, ChamberMotor, ChamberSI, shared_si
 from .control_volume.stiffness import liner_stiffness_si
 from .core.data import Parameter, load_parameters, with_overrides
 from .core.quantities import angle, arg, count, number, result, speed
@@ -475,21 +475,10 @@ def _plain(value) -> float:
 
 
 @dataclass(frozen=True)
-class RotarySI:
-    """The rotary control volume's design values as SI floats (the fields :class:`ChamberMotor` reads, and the
-    rotary module's own)."""
+class RotarySI(ChamberSI):
+    """The rotary control volume's design values as SI floats: the fields :class:`ChamberMotor` reads
+    (:class:`pmcalc.control_volume.model.ChamberSI`) and the rotary module's own."""
 
-    V_0: float
-    A_max: float
-    theta_r: float
-    theta_a: float
-    theta_o: float
-    C_d: float
-    p_cr: float
-    T_f: float
-    x_g0: float
-    n_g: float
-    K_c: float
     A_vol: float  # the chambers' volume per metre of the ring's travel, n_b A_b r_b / (r_ps tan lambda)
     I_rp: float  # the rotary piston's moment of inertia (kg m**2)
     eta_screw: float
@@ -681,16 +670,7 @@ class RotaryMotorModel(ChamberMotor):
             # a module's ports cannot be larger than the end plate's annulus they are cut in
             A_max=float(arg(self.port_area, "port_area", "A_max", low=0.0, low_inclusive=True,
                             high=math.pi * (r_2**2 - r_1**2), high_inclusive=True)),
-            theta_r=float(arg(v["port_ramp"], "port_ramp", "theta_r")),
-            theta_a=float(arg(v["valve_advance"], "valve_advance", "theta_a")),
-            theta_o=float(arg(v["valve_overlap"], "valve_overlap", "theta_o")),
-            C_d=float(number(_plain(v["discharge_coefficient"]), "discharge_coefficient", "C_d", high=1.0,
-                             high_inclusive=True)),
-            p_cr=float(arg(v["orifice_transition"], "orifice_transition", "p_cr")),
-            T_f=float(arg(v["temperature"], "temperature", "T_f", low=273.15, low_inclusive=True, high=643.15,
-                          high_inclusive=True)),
-            x_g0=float(number(_plain(v["free_gas"]), "free_gas", "x_g0", low=0.0, low_inclusive=False, high=0.1)),
-            n_g=float(number(_plain(v["gas_exponent"]), "gas_exponent", "n_g", high=1.4, high_inclusive=True)),
+            **shared_si(**{k: v[k] for k in SHARED_SI_KEYS}),
             # the chambers' outer wall is the housing's bore (the blades' tips seal on it): its compliance
             K_c=liner_stiffness_si(2 * r_2, housing, E, nu),
             A_vol=n_b * m.blade_area_si * m.pressure_centroid_si / lead,
@@ -726,7 +706,7 @@ class RotaryMotorModel(ChamberMotor):
                 "hub": Gap(n_b * L_b, c_h, t_v, 0.0, self.gap_law),
                 "gland": Gap(2 * math.pi * r_1, c_b, land, 0.0, self.gap_law)}
 
-    def drag_si(self, omega: float) -> float:
+    def gap_drags_si(self, omega: float) -> dict[str, float]:
         """The walls' drag flow across (A to B) per unit of the ring's dz/dtheta: -(c/2) U for each gap, the blades'
         tips moving at r_2 psi', their sides at the mid radius, the hub under the vanes at r_1, with
         psi' = omega dz/dtheta / (r_ps tan lambda)."""
@@ -737,7 +717,7 @@ class RotaryMotorModel(ChamberMotor):
         r_mid = 0.5 * (r_1 + r_2)
         blade = g["blade"].clearance / 2 * n_b * (L_b * r_2 + 2 * (r_2 - r_1) * r_mid)
         hub = g["hub"].clearance / 2 * n_b * L_b * r_1
-        return -(blade + hub) * omega / lead
+        return {"blade": -blade * omega / lead, "hub": -hub * omega / lead}
 
     @property
     def rotary_inertia_mass_si(self) -> float:

@@ -68,15 +68,11 @@ def power_fluid(value):
 
 
 @dataclass(frozen=True)
-class MotorSI:
-    """The design values of a :class:`MotorModel` as SI floats, validated once."""
+class ChamberSI:
+    """What :class:`ChamberMotor` reads of any motor's design values, as SI floats, validated once: the dead volume,
+    the ports and their timing, the orifice, the fluid's temperature and nuclei, the chamber wall's stiffness."""
 
     V_0: float
-    c_r: float
-    L_p: float
-    L_g: float
-    d_l: float
-    d_r: float
     A_max: float
     theta_r: float
     theta_a: float
@@ -84,10 +80,48 @@ class MotorSI:
     C_d: float
     p_cr: float
     T_f: float
-    e_g: float
     x_g0: float
     n_g: float
     K_c: float
+
+
+def shared_si(port_ramp, valve_advance, valve_overlap, discharge_coefficient, orifice_transition, temperature,
+              free_gas, gas_exponent) -> dict:
+    """The valves', the orifice's, the fluid's and the nuclei's design values (quantities, or plain numbers for
+    the dimensionless ones) through the argument boundary: the :class:`ChamberSI` fields both motors share."""
+    def plain(x):
+        return float(np.asarray(x.to("dimensionless").m if isinstance(x, pint.Quantity) else x))
+
+    return dict(
+        theta_r=float(arg(port_ramp, "port_ramp", "theta_r")),
+        theta_a=float(arg(valve_advance, "valve_advance", "theta_a")),
+        theta_o=float(arg(valve_overlap, "valve_overlap", "theta_o")),
+        C_d=float(number(plain(discharge_coefficient), "discharge_coefficient", "C_d", high=1.0,
+                         high_inclusive=True)),
+        p_cr=float(arg(orifice_transition, "orifice_transition", "p_cr")),
+        # The liquid range of the water properties (pmcalc.fluid): 0 C to 370 C.
+        T_f=float(arg(temperature, "temperature", "T_f", low=273.15, low_inclusive=True, high=643.15,
+                      high_inclusive=True)),
+        x_g0=float(number(plain(free_gas), "free_gas", "x_g0", low=0.0, low_inclusive=False, high=0.1)),
+        n_g=float(number(plain(gas_exponent), "gas_exponent", "n_g", high=1.4, high_inclusive=True)),
+    )
+
+
+#: The design values :func:`shared_si` takes, by name.
+SHARED_SI_KEYS = ("port_ramp", "valve_advance", "valve_overlap", "discharge_coefficient", "orifice_transition",
+                  "temperature", "free_gas", "gas_exponent")
+
+
+@dataclass(frozen=True)
+class MotorSI(ChamberSI):
+    """The design values of a :class:`MotorModel` as SI floats, validated once."""
+
+    c_r: float
+    L_p: float
+    L_g: float
+    d_l: float
+    d_r: float
+    e_g: float
 
 
 @dataclass(frozen=True)
@@ -128,7 +162,7 @@ class ChamberMotor:
     - ``modules``, ``si`` (V_0, A_max, theta_r, theta_a, theta_o, C_d, p_cr, T_f, x_g0, n_g, K_c as SI floats),
       ``compression``, ``gap_law`` and ``fluid`` (``"water"`` or a :class:`pmcalc.fluid.DrillingMud`);
     - :meth:`gaps`: the leakage paths, named, the chamber-to-exhaust one named ``"gland"`` and at most two
-      across the piston (A to B); :meth:`drag_si`, the wall's drag flow across;
+      across the piston (A to B); :meth:`gap_drags_si`, each one's drag flow of the moving walls;
     - :meth:`cam_force_si` where the force on the cam is not the pressure's on A less the inertia.
     """
 
@@ -167,9 +201,13 @@ class ChamberMotor:
         """The gaps from chamber A to chamber B (all but the gland)."""
         return {k: g for k, g in self.gaps().items() if k != "gland"}
 
-    def drag_si(self, omega: float) -> float:  # pragma: no cover - every motor defines its own
-        """The drag flow across (A to B, m**3/s) per unit of the follower's dz/dtheta at speed omega."""
+    def gap_drags_si(self, omega: float) -> dict[str, float]:  # pragma: no cover - every motor defines its own
+        """Each gap across's drag flow (A to B, m**3/s) per unit of the follower's dz/dtheta at speed omega."""
         raise NotImplementedError
+
+    def drag_si(self, omega: float) -> float:
+        """The drag flow across (A to B, m**3/s) per unit of dz/dtheta: the sum over the gaps across."""
+        return sum(self.gap_drags_si(omega).values())
 
     @property
     def moving_mass_si(self) -> float:
@@ -335,12 +373,15 @@ class ChamberMotor:
         a_sA, a_eA, a_sB, a_eB = self.port_areas_si(th)
         k, p_cr = self.si.C_d * math.sqrt(2 / op.rho), self.si.p_cr
         v = self.module.cam.velocity_si(th)
-        drag = self.drag_si(op.omega) * v
-        across = {name: g.flow_si(P_A - P_B, op.rho, op.mu, op.yield_stress) for name, g in self.across_gaps().items()}
+        drags = self.gap_drags_si(op.omega)
+        # each gap's pressure flow and its walls' drag
+        across = {name: g.flow_si(P_A - P_B, op.rho, op.mu, op.yield_stress) + drags[name] * v
+                  for name, g in self.across_gaps().items()}
+        drag = sum(drags.values()) * v
         gland = self.gaps()["gland"]
         return dict(q_sA=q(k * a_sA, op.P_s - P_A, p_cr), q_eA=q(k * a_eA, op.P_e - P_A, p_cr),
                     q_sB=q(k * a_sB, op.P_s - P_B, p_cr), q_eB=q(k * a_eB, op.P_e - P_B, p_cr),
-                    q_ab=sum(across.values()) + drag, q_drag=drag, q_across=across,
+                    q_ab=sum(across.values()), q_drag=drag, q_across=across,
                     q_gA=gland.flow_si(P_A - op.P_e, op.rho, op.mu, op.yield_stress),
                     q_gB=gland.flow_si(P_B - op.P_e, op.rho, op.mu, op.yield_stress))
 
@@ -475,16 +516,6 @@ class MotorModel(ChamberMotor):
             raise ValueError(f"the module's piston area {have} in^2 is not the annulus of liner_bore and "
                              f"rotor_diameter, {want} in^2: change the bore with with_(liner_bore=...), which "
                              "rebuilds the module")
-        beta = math.pi / self.module.cam.harmonics
-        if si.theta_r > (beta + si.theta_o) / 2:
-            raise ValueError(f"port_ramp = {sigfig(math.degrees(si.theta_r))} deg is outside the valid range "
-                             f"(0, {sigfig(math.degrees((beta + si.theta_o) / 2))}] deg: a port must open fully "
-                             "before it closes again (half its open window)")
-        for name, value in (("valve_advance", si.theta_a), ("valve_overlap", si.theta_o)):
-            if abs(value) >= beta / 2:
-                raise ValueError(f"{name} = {sigfig(math.degrees(value))} deg is outside the valid range "
-                                 f"(-{sigfig(math.degrees(beta / 2))}, {sigfig(math.degrees(beta / 2))}) deg: half a "
-                                 "stroke either way")
 
     @cached_property
     def si(self) -> MotorSI:
@@ -502,19 +533,9 @@ class MotorModel(ChamberMotor):
             # A port larger than the bore it feeds is not a port; zero shuts it (the closed-chamber check).
             A_max=float(arg(self.port_area, "port_area", "A_max", low=0.0, low_inclusive=True,
                             high=math.pi / 4 * bore**2, high_inclusive=True)),
-            theta_r=float(arg(self.port_ramp, "port_ramp", "theta_r")),
-            theta_a=float(arg(self.valve_advance, "valve_advance", "theta_a")),
-            theta_o=float(arg(self.valve_overlap, "valve_overlap", "theta_o")),
-            C_d=float(number(self.discharge_coefficient, "discharge_coefficient", "C_d", high=1.0,
-                             high_inclusive=True)),
-            p_cr=float(arg(self.orifice_transition, "orifice_transition", "p_cr")),
-            # The liquid range of the water properties (pmcalc.fluid): 0 C to 370 C.
-            T_f=float(arg(self.temperature, "temperature", "T_f", low=273.15, low_inclusive=True, high=643.15,
-                          high_inclusive=True)),
             e_g=float(number(self.eccentricity, "eccentricity", "e_g", high_inclusive=False)),
-            x_g0=float(number(self.free_gas, "free_gas", "x_g0", low=0.0, low_inclusive=False, high=0.1)),
-            n_g=float(number(self.gas_exponent, "gas_exponent", "n_g", high=1.4, high_inclusive=True)),
             K_c=liner_stiffness_si(bore, outer, E, nu),
+            **shared_si(**{k: getattr(self, k) for k in SHARED_SI_KEYS}),
         )
 
     @classmethod
@@ -572,8 +593,8 @@ class MotorModel(ChamberMotor):
         return {"piston": Gap(math.pi * (si.d_l + si.d_r), si.c_r, si.L_p, si.e_g, self.gap_law),
                 "gland": Gap(math.pi * si.d_r, si.c_r, si.L_g, si.e_g, self.gap_law)}
 
-    def drag_si(self, omega: float) -> float:
+    def gap_drags_si(self, omega: float) -> dict[str, float]:
         """The piston's drag flow, from A to B against its motion: -(W_g c_r / 2) U_w with U_w = omega dz/dtheta,
         per unit of dz/dtheta."""
         g = self.gaps()["piston"]
-        return -g.width * g.clearance / 2 * omega
+        return {"piston": -g.width * g.clearance / 2 * omega}

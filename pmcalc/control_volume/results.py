@@ -194,7 +194,7 @@ def instantaneous_si(model, op, sol, th, balances: bool = True) -> dict:
     return dict(**across, P_A=P_A, P_B=P_B, supply_flow=supply, force=force, torque=torque, hydraulic=hydraulic,
                 throttling=throttling, leakage=leakage, friction=friction, compression=compression, kinetic=kinetic,
                 compression_direct=direct, exhaust_flow=exhaust_out, compressibility_flow=compressibility,
-                piston_leak=np.abs(q_ab), gland_leak=q_gA + q_gB, piston_dp=P_A - P_B,
+                gland_leak=q_gA + q_gB, piston_dp=P_A - P_B,
                 gland_dp=np.maximum(np.abs(P_A - P_e), np.abs(P_B - P_e)), cavity=cavity,
                 cavity_fraction=np.maximum(cavity[0] / V_A, cavity[1] / V_B), jet=jet)
 
@@ -223,7 +223,7 @@ def evaluate(model, op, sol, panels: int, points: int | None = None) -> Run:
     terms = instantaneous_si(model, op, sol, th)
     mean = {k: float(np.sum(wts * terms[k])) for k in (
         "torque", "supply_flow", "hydraulic", "throttling", "leakage", "friction", "compression", "kinetic",
-        "compression_direct", "exhaust_flow", "compressibility_flow", "piston_leak", "gland_leak")}
+        "compression_direct", "exhaust_flow", "compressibility_flow", "gland_leak")}
     across = model.across_gaps()
     omega, m = op.omega, model.modules
     grid = np.linspace(0.0, 2 * math.pi, 3601 if points is None else points)
@@ -282,9 +282,8 @@ def evaluate(model, op, sol, panels: int, points: int | None = None) -> Run:
         floor_reached=bool(p_min <= op.fluid.floor * (1 + 1e-12)),
         port_mach=float(np.max(terms["jet"]) / op.sound_speed),
         gap_reynolds=reynolds, gap_regimes=regimes,
-        leakage_flows={**({"piston": result(m * mean["piston_leak"], "Q_l")} if list(across) == ["piston"] else {
-            name: result(m * float(np.sum(wts * terms[f"leak_{name}"])), "Q_l") for name in across}),
-            "gland": result(m * mean["gland_leak"], "Q_l")},
+        leakage_flows={**{name: result(m * float(np.sum(wts * terms[f"leak_{name}"])), "Q_l") for name in across},
+                       "gland": result(m * mean["gland_leak"], "Q_l")},
         port_reynolds=port_re, port_critical_reynolds=port_critical, rotary_speed=Q_(omega, "rad/s").to("rpm"),
         mean_bulk_modulus=result(op.mean_bulk_modulus, "beta_e"),
         mean_exhaust_flow=result(m * mean["exhaust_flow"], "Q"),
