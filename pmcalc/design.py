@@ -258,7 +258,8 @@ def requirement(bit_diameter, rock, depth_of_cut, rotary_speed, temperature, *, 
     ucs = float(data_rock(rock).ucs.to("Pa").m)
     return Requirement(float(arg(bit_diameter, "bit_diameter", "d_b")), ucs,
                        float(arg(depth_of_cut, "depth_of_cut", "delta")),
-                       float(arg(rotary_speed, "rotary_speed", "omega", low=0.0)),
+                       # validated as N_m, so that a refusal is in rpm as the caller wrote it (omega = 2 pi N_m)
+                       2 * math.pi * float(arg(rotary_speed, "rotary_speed", "N_m", low=0.0)),
                        float(arg(temperature, "temperature", "T_f", low=273.15, high=643.15)), margin)
 
 

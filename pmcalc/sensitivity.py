@@ -28,7 +28,7 @@ from .control_volume import design as cv_design
 from .control_volume.model import MODULE_KEYS
 from .core.data import fingerprint, rocks
 from .core.units import Q_
-from .uncertainty import Range, sobol
+from .uncertainty import Range, replicated, sobol
 
 __all__ = ["AXIAL_OUTPUTS", "FILES", "ROTARY_OUTPUTS", "axial_outputs", "axial_parameters", "inputs_hash",
            "rotary_outputs", "rotary_parameters", "study"]
@@ -120,23 +120,29 @@ def rotary_outputs(**values) -> dict:
             "power ratio": float(run.shaft_power / run.hydraulic_power)}
 
 
-def inputs_hash(kind: str, samples: int, seed: int) -> str:
+def inputs_hash(kind: str, samples: int, seed: int, replicates: int = 1) -> str:
     """A hash of what a precomputed study depends on: the numbers of the data files it reads (their
     :func:`pmcalc.core.data.fingerprint`: a corrected reason or citation leaves the study valid, a changed value makes
-    it stale), its sample count and seed."""
-    h = hashlib.sha256(f"{kind}:{samples}:{seed}".encode())
+    it stale), its sample count, seed and replicates."""
+    h = hashlib.sha256((f"{kind}:{samples}:{seed}" + (f":{replicates}" if replicates != 1 else "")).encode())
     h.update(fingerprint(*FILES[kind]).encode())
     return h.hexdigest()[:16]
 
 
-def study(kind: str, samples: int, *, temperature=None, executor=None, store=None, seed: int = 0, progress=None):
+def study(kind: str, samples: int, *, temperature=None, executor=None, store=None, seed: int = 0, progress=None,
+          replicates: int = 1):
     """The Sobol' study of ``kind`` ("axial", at ``temperature``, or "rotary": the control volume at 20 C) with
-    ``samples`` base samples."""
+    ``samples`` base samples: one (:func:`pmcalc.uncertainty.sobol`, ``store`` a file) or, with ``replicates`` of two
+    or more, that many of independent scrambles (:func:`pmcalc.uncertainty.replicated`, ``store`` a folder), whose
+    intervals are the report's."""
     if kind == "axial":
-        function = partial(axial_outputs, temperature) if temperature is not None else axial_outputs
-        return sobol(function, axial_parameters(), samples, executor=executor, store=store, seed=seed,
-                     progress=progress)
-    if kind == "rotary":
-        return sobol(rotary_outputs, rotary_parameters(), samples, executor=executor, store=store, seed=seed,
-                     progress=progress)
-    raise ValueError(f"kind = {kind!r} is not one of 'axial' and 'rotary'")
+        function, parameters = (partial(axial_outputs, temperature) if temperature is not None else axial_outputs,
+                                axial_parameters())
+    elif kind == "rotary":
+        function, parameters = rotary_outputs, rotary_parameters()
+    else:
+        raise ValueError(f"kind = {kind!r} is not one of 'axial' and 'rotary'")
+    if replicates == 1:
+        return sobol(function, parameters, samples, executor=executor, store=store, seed=seed, progress=progress)
+    return replicated(function, parameters, samples, replicates, executor=executor, store=store, seed=seed,
+                      progress=progress)

@@ -18,6 +18,16 @@ may use another chunk size; each write goes to a temporary file renamed over the
 while writing loses at most its last chunk), under a lock, merging what another process resuming the same store
 wrote meanwhile. A store path that cannot be written is refused before any evaluation.
 
+**How sure an index is.** SALib's confidence intervals resample one study's evaluations as if they were independent
+random draws (a bootstrap). The Sobol' points are not: scrambled, they cover the ranges more evenly than random points
+and their estimates converge faster, so the bootstrap overstates the spread, more the larger the sample (on the
+Ishigami function, 1.3 to 2.6 times at N = 128 and 4 to 8 times at N = 1024). :func:`replicated` gives the interval
+randomized quasi-Monte Carlo justifies: R studies of independent scrambles (seeds ``seed`` to ``seed + R - 1``),
+their mean as the index and Student's t interval of the mean from their spread (Owen 1997, "Scrambled net variance
+for integrals of smooth functions", Ann. Statist. 25, 1541-1562; L'Ecuyer and Lemieux 2002, "Recent advances in
+randomized quasi-Monte Carlo methods", in Modeling Uncertainty, Kluwer, 419-474), and it measures the bootstrap
+against that spread (:meth:`Replicated.bootstrap_ratio`, :meth:`Replicated.bootstrap_coverage`).
+
 SALib (``pip install pmcalc[uncertainty]``) is MIT-licensed (Herman and Usher 2017, J. Open Source Softw. 2(9),
 97; Iwanaga, Usher and Herman 2022, Socio-Environmental Systems Modelling 4, 18155).
 """
@@ -40,8 +50,8 @@ import pint
 
 from .core.units import Q_
 
-__all__ = ["INDEX_FLOOR", "WIDE_SHARE", "Range", "SobolResult", "StaleStoreWarning", "ishigami", "sobol", "study_key",
-           "wide"]
+__all__ = ["INDEX_FLOOR", "WIDE_SHARE", "Range", "Replicated", "SobolResult", "StaleStoreWarning", "ishigami",
+           "replicated", "sobol", "study_key", "wide"]
 
 
 class StaleStoreWarning(UserWarning):
@@ -388,3 +398,139 @@ def ishigami(a: float, b: float, c: float, A: float = 7.0, B: float = 0.1) -> di
     with A = 7, B = 0.1 on [-pi, pi]^3, first-order 0.3139, 0.4424, 0 and total 0.5576, 0.4424, 0.2437
     (Sobol' and Levitan 1999)."""
     return {"y": math.sin(a) + A * math.sin(b) ** 2 + B * c**4 * math.sin(a)}
+
+
+@dataclass(frozen=True)
+class Replicated:
+    """R independent Sobol' studies of one function (independent scrambles of the same sample size): the index is
+    their mean, its confidence half-width Student's t over their spread (:func:`replicated`). ``first``, ``total``,
+    ``first_conf``, ``total_conf`` and :meth:`record` have :class:`SobolResult`'s meaning, so :func:`wide` applies."""
+
+    studies: tuple
+
+    def __post_init__(self):
+        if len(self.studies) < 2:
+            raise ValueError(f"studies: {len(self.studies)} given, at least 2 needed for a spread")
+
+    @property
+    def names(self) -> tuple:
+        return self.studies[0].names
+
+    @property
+    def confidence(self) -> float:
+        return self.studies[0].confidence
+
+    @property
+    def samples(self) -> int:
+        """The base sample of each study."""
+        return self.studies[0].samples
+
+    @property
+    def evaluations(self) -> int:
+        return sum(s.evaluations for s in self.studies)
+
+    @property
+    def units(self) -> dict:
+        return self.studies[0].units
+
+    def _stack(self, kind: str) -> dict:
+        return {o: np.array([getattr(s, kind)[o] for s in self.studies]) for o in getattr(self.studies[0], kind)}
+
+    def _t(self) -> float:
+        from scipy.stats import t
+
+        return float(t.ppf(0.5 + self.confidence / 2, len(self.studies) - 1))
+
+    @functools.cached_property
+    def first(self) -> dict:
+        return {o: v.mean(axis=0) for o, v in self._stack("first").items()}
+
+    @functools.cached_property
+    def total(self) -> dict:
+        return {o: v.mean(axis=0) for o, v in self._stack("total").items()}
+
+    def spread(self, kind: str) -> dict:
+        """The standard deviation of one study's ``kind`` ("first" or "total") index over the replicates."""
+        return {o: v.std(axis=0, ddof=1) for o, v in self._stack(kind).items()}
+
+    @functools.cached_property
+    def first_conf(self) -> dict:
+        return {o: self._t() * s / math.sqrt(len(self.studies)) for o, s in self.spread("first").items()}
+
+    @functools.cached_property
+    def total_conf(self) -> dict:
+        return {o: self._t() * s / math.sqrt(len(self.studies)) for o, s in self.spread("total").items()}
+
+    @functools.cached_property
+    def outputs(self) -> dict:
+        return {o: np.concatenate([s.outputs[o] for s in self.studies]) for o in self.studies[0].outputs}
+
+    def bootstrap_ratio(self, kind: str, floor: float = INDEX_FLOOR) -> dict:
+        """Per output, the median over the indices above ``floor`` of one study's bootstrap half-width (the mean
+        over the replicates) against the half-width its spread gives one study (t times the standard deviation):
+        above 1 the bootstrap overstates how unsure a single study is."""
+        conf = self._stack(kind + "_conf")
+        out = {}
+        for o, s in self.spread(kind).items():
+            keep = (getattr(self, kind)[o] > floor) & (s > 0)
+            out[o] = float(np.median(conf[o].mean(axis=0)[keep] / (self._t() * s[keep]))) if keep.any() else math.nan
+        return out
+
+    def bootstrap_coverage(self, kind: str, floor: float = INDEX_FLOOR) -> float:
+        """The share of the single studies' bootstrap intervals (indices above ``floor``) that hold the replicates'
+        mean: at a nominal 95 %, a share near 1 with a ratio well above 1 is an interval too wide."""
+        conf, values = self._stack(kind + "_conf"), self._stack(kind)
+        hits, count = 0, 0
+        for o, mean in getattr(self, kind).items():
+            keep = mean > floor
+            hits += int(np.sum(np.abs(values[o][:, keep] - mean[keep]) <= conf[o][:, keep]))
+            count += int(keep.sum()) * len(self.studies)
+        return hits / count if count else math.nan
+
+    def wide(self, threshold: float = WIDE_SHARE, floor: float = INDEX_FLOOR) -> list[tuple]:
+        """The indices whose interval is wide (:func:`wide`)."""
+        return wide(self.record(), threshold, floor)
+
+    def record(self) -> dict:
+        """As :meth:`SobolResult.record`, the intervals those of the replicates' mean."""
+        lists = lambda d: {o: [float(x) for x in v] for o, v in d.items()}  # noqa: E731
+        return {"names": list(self.names), "first": lists(self.first), "total": lists(self.total),
+                "first_conf": lists(self.first_conf), "total_conf": lists(self.total_conf)}
+
+    def ranking(self, output: str) -> list[tuple[str, float]]:
+        """The parameters by their total index on ``output``, largest first."""
+        order = np.argsort(self.total[output])[::-1]
+        return [(self.names[i], float(self.total[output][i])) for i in order]
+
+    def percentiles(self, output: str, q=(5, 95)) -> np.ndarray:
+        """Percentiles of an output over every replicate's samples."""
+        return np.nanpercentile(self.outputs[output], q)
+
+
+def replicated(function, parameters: dict, samples: int, replicates: int = 4, *, seed: int = 0, store=None,
+               **options) -> Replicated:
+    """``replicates`` independent Sobol' studies of ``function`` (:func:`sobol` with seeds ``seed`` to
+    ``seed + replicates - 1``: independent scrambles), for an interval that randomized quasi-Monte Carlo justifies.
+    ``store`` is a folder: replicate r keeps its evaluations in ``replicate-<seed>.json`` there. ``options`` go to
+    :func:`sobol` (executor, chunk, progress, confidence, resamples).
+
+    >>> from pmcalc import uncertainty
+    >>> import math
+    >>> r = uncertainty.replicated(uncertainty.ishigami, {k: (-math.pi, math.pi) for k in "abc"}, 512, 4)
+    >>> exact = (0.5576, 0.4424, 0.2437)  # the total indices (Sobol' and Levitan 1999)
+    >>> [bool(abs(m - e) <= c) for m, e, c in zip(r.total["y"], exact, r.total_conf["y"])]
+    [True, True, True]
+    >>> r.bootstrap_ratio("first")["y"] > 2  # the bootstrap overstates one study's spread
+    True
+    """
+    if not (isinstance(replicates, numbers.Integral) and not isinstance(replicates, bool) and replicates >= 2):
+        raise ValueError(f"replicates = {replicates!r} is outside the valid range: an integer >= 2 (a spread needs "
+                         "two)")
+    if store is not None and not Path(store).is_dir():
+        raise ValueError(f"store = {str(store)!r} must be an existing folder: each replicate keeps a file there")
+    if not isinstance(seed, numbers.Integral) or isinstance(seed, bool) or seed < 0:
+        raise ValueError(f"seed = {seed!r} is outside the valid range: a non-negative integer")
+    studies = tuple(sobol(function, parameters, samples, seed=int(seed) + r,
+                          store=None if store is None else Path(store) / f"replicate-{int(seed) + r}.json", **options)
+                    for r in range(int(replicates)))
+    return Replicated(studies)

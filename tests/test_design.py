@@ -81,6 +81,11 @@ def test_bad_input_names_the_parameter():
         with pytest.raises(ValueError, match=f"margin = {margin!r} is outside the valid range \\[1, 10\\]"):
             design.synthesize(Q_(3.875, "in"), "sierra_white", Q_(0.05, "in/rev"), Q_(200, "rpm"), Q_(20, "degC"),
                               margin=margin)
+    # a refused speed is shown in rpm, as it was given (not in rad/s)
+    with pytest.raises(ValueError, match=r"rotary_speed = -5 rpm is outside the valid range \(0, inf\) rpm"):
+        design.requirement(Q_(3.875, "in"), "sierra_white", Q_(0.05, "in/rev"), Q_(-5, "rpm"), Q_(20, "degC"))
+    assert design.requirement(Q_(3.875, "in"), "sierra_white", Q_(0.05, "in/rev"), Q_(150, "rpm"),
+                              Q_(20, "degC")).rotary_speed == pytest.approx(150 * 2 * math.pi / 60, rel=1e-15)
 
 
 def test_the_rotary_family():

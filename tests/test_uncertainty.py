@@ -251,3 +251,42 @@ def test_one_rule_for_a_wide_interval():
     assert uncertainty.wide(record) == [("y", "b", "first", 0.03, 0.004), ("y", "a", "total", 0.6, 0.07)]
     r = uncertainty.sobol(uncertainty.ishigami, PI, 64)
     assert r.wide() == uncertainty.wide(r.record()) and uncertainty.wide(r.record(), threshold=1e9) == []
+
+
+def test_replicated_intervals_cover_the_exact_indices_and_the_bootstrap_is_too_wide():
+    # Ten groups of four independent scrambles at N = 256: Student's t interval of each group's mean holds the
+    # exact Ishigami indices at the nominal 95 % (measured: 29 of 30 first-order, 30 of 30 total), while one
+    # study's bootstrap interval is wider than its actual spread (median ratio 1.4 first-order, 2.1 total) and
+    # holds the replicates' mean every time: it overstates how unsure a study is.
+    exact = {"first": np.array(EXACT_FIRST), "total": np.array(EXACT_TOTAL)}
+    hits, ratios, coverage = {"first": 0, "total": 0}, [], []
+    for g in range(10):
+        r = uncertainty.replicated(uncertainty.ishigami, PI, 256, 4, seed=4 * g, progress=False, resamples=200)
+        assert r.evaluations == 4 * 256 * 5 and r.samples == 256 and len(r.studies) == 4
+        for kind in hits:
+            hits[kind] += int(np.sum(np.abs(getattr(r, kind)["y"] - exact[kind]) <= getattr(r, kind + "_conf")["y"]))
+        ratios.append([r.bootstrap_ratio(kind)["y"] for kind in ("first", "total")])
+        coverage.append([r.bootstrap_coverage(kind) for kind in ("first", "total")])
+    assert hits == {"first": 29, "total": 30}
+    assert np.median(ratios, axis=0) == pytest.approx([1.373, 2.112], abs=1e-3)
+    assert np.min(coverage) == 1.0
+    # the group's mean and interval from its studies, by hand
+    r = uncertainty.replicated(uncertainty.ishigami, PI, 64, 3, seed=5, progress=False)
+    one = [uncertainty.sobol(uncertainty.ishigami, PI, 64, seed=s, progress=False).total["y"] for s in (5, 6, 7)]
+    assert r.total["y"] == pytest.approx(np.mean(one, axis=0), rel=1e-12)
+    t = 4.302652729911275  # Student's t, 2 degrees of freedom, 97.5 %
+    assert r.total_conf["y"] == pytest.approx(t * np.std(one, axis=0, ddof=1) / math.sqrt(3), rel=1e-9)
+    assert r.wide() == uncertainty.wide(r.record())
+
+
+def test_replicated_refuses_bad_input(tmp_path):
+    with pytest.raises(ValueError, match="replicates = 1 is outside the valid range: an integer >= 2"):
+        uncertainty.replicated(uncertainty.ishigami, PI, 64, 1)
+    with pytest.raises(ValueError, match="store = .* must be an existing folder"):
+        uncertainty.replicated(uncertainty.ishigami, PI, 64, 2, store=tmp_path / "missing")
+    with pytest.raises(ValueError, match="seed = -1 is outside the valid range"):
+        uncertainty.replicated(uncertainty.ishigami, PI, 64, 2, seed=-1)
+    r = uncertainty.replicated(uncertainty.ishigami, PI, 64, 2, store=tmp_path, progress=False)
+    assert sorted(p.name for p in tmp_path.glob("*.json")) == ["replicate-0.json", "replicate-1.json"]
+    again = uncertainty.replicated(uncertainty.ishigami, PI, 64, 2, store=tmp_path, progress=False)
+    assert np.array_equal(again.total["y"], r.total["y"])  # resumed from the folder: the same numbers
