@@ -41,6 +41,16 @@ def pytest_terminal_summary(terminalreporter):
                  and hasattr(m, "EXCLUDED")), None)
     if fuzz is None or not fuzz.FUZZ_TALLY:
         return
+    report = os.environ.get("PMCALC_FUZZ_REPORT")  # tools/reliability_study.py reads the run's counts from here
+    if report:
+        import json
+
+        stats = terminalreporter.stats
+        with open(report, "w") as f:
+            json.dump({"profile": os.environ.get("HYPOTHESIS_PROFILE", "ci"),
+                       "max_examples": settings.default.max_examples, "covered": sorted(fuzz.COVERED),
+                       "excluded": len(fuzz.EXCLUDED), "examples": dict(sorted(fuzz.FUZZ_TALLY.items())),
+                       "passed": len(stats.get("passed", [])), "failed": len(stats.get("failed", []))}, f, indent=1)
     terminalreporter.write_sep("-", "fuzz")
     terminalreporter.write_line(
         f"fuzz ({settings.default.max_examples} examples per test at most, profile "
