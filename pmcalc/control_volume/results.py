@@ -25,6 +25,9 @@ GAUSS = np.polynomial.legendre.leggauss(8)
 #: The orifice law of eq. (25) takes the water as incompressible: it holds while the jets' Mach number stays below
 #: this (the common bound for treating a flow as incompressible, a density change under 5 %).
 PORT_MACH_LIMIT = 0.3
+#: Chapter 3's quasi-static law (the chamber at the pressure its open port gives, at once) holds where the chamber's
+#: filling time constant is well below the time its port takes to open: their ratio below this.
+QUASI_STATIC_LIMIT = 0.1
 
 #: The ports' cavitation number, sigma = (p_downstream - p_v) / (p_upstream - p_downstream), the least over the
 #: open ports and the revolution: sharp-edged orifices and valve ports begin to cavitate (noise, erosion of the
@@ -102,6 +105,10 @@ class Run:
     #: port passes a jet.
     port_cavitation_number: float = math.inf
     rotary_speed: pint.Quantity = Q_(math.nan, "rpm")  # the constant rotor speed of the solve
+    #: The chamber's filling time constant at its open port over the time the port takes to open
+    #: (:data:`QUASI_STATIC_LIMIT`): what decides whether chapter 3's quasi-static law would hold here (the control
+    #: volume needs no such assumption).
+    quasi_static_ratio: float = math.nan
 
     @property
     def regime(self) -> str:
@@ -148,6 +155,7 @@ class Run:
                                            f"> {PORT_CAVITATION_CHOKING} (choking), > {PORT_CAVITATION_INCEPTION} "
                                            "(inception)"),
                 "cavity fraction": (self.max_cavity_fraction, f"< {CAVITY_FLAG}"),
+                "quasi-static ratio": (self.quasi_static_ratio, f"< {QUASI_STATIC_LIMIT} (chapter 3's law)"),
                 **{f"{k} gap Reynolds": (v, self.gap_regimes.get(k, "")) for k, v in self.gap_reynolds.items()}}
 
     @property
@@ -321,6 +329,12 @@ def evaluate(model, op, sol, panels: int, points: int | None = None) -> Run:
     port_re = float(op.rho * np.max(terms["jet"]) * d_port / op.mu)
     port_critical = float(hanks_critical_reynolds(hedstrom_number_si(op.rho, op.yield_stress, op.mu, d_port)))
     p_min = min(terms["P_A"].min(), terms["P_B"].min())
+    # The quasi-static ratio: the chamber's filling time constant tau = (V / beta_e) R, its fluid's capacitance
+    # times the open port's linearized resistance R = d(dp)/dQ = rho Q / (C_d A)^2 (eq. 25 at the largest flow
+    # into a chamber), against the time the port takes to open, theta_r / omega (Merritt 1967, sec. 5.2).
+    V_mean = float(np.sum(wts * model.volumes_si(th)[0]))  # the quadrature's mean over the period
+    R_port = op.rho * float(np.max(np.abs(terms["supply_flow"]))) / (model.si.C_d * max(model.si.A_max, 1e-30)) ** 2
+    quasi_static = V_mean / op.mean_bulk_modulus * R_port * omega / max(model.si.theta_r, 1e-12)
     return Run(
         theta=Q_(np.degrees(grid), "deg"), chamber_pressure=result(pressures, "P"),
         supply_flow=result(flow, "Q"), torque=result(torque, "T_r"), module_force=result(
@@ -345,6 +359,7 @@ def evaluate(model, op, sol, panels: int, points: int | None = None) -> Run:
                        "gland": result(m * mean["gland_leak"], "Q_l")},
         port_reynolds=port_re, port_critical_reynolds=port_critical,
         port_cavitation_number=float(np.min(terms["jet_sigma"])), rotary_speed=Q_(omega, "rad/s").to("rpm"),
+        quasi_static_ratio=float(quasi_static),
         mean_bulk_modulus=result(op.mean_bulk_modulus, "beta_e"),
         mean_exhaust_flow=result(m * mean["exhaust_flow"], "Q"),
         mean_compressibility_flow=result(m * mean["compressibility_flow"], "Q"),
