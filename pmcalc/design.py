@@ -41,7 +41,7 @@ from .control_volume import design as cv_design
 from .core.data import Parameter, load_parameters
 from .core.data import rock as data_rock
 from .core.quantities import arg
-from .core.units import Q_
+from .core.units import Q_, fmt
 from .requirements import bit_torque_si
 from .strength import axial_checks, rotary_run_checks
 
@@ -91,6 +91,19 @@ class Requirement:
     def torque(self) -> float:
         """Eq. (2) times the margin (N m)."""
         return self.margin * bit_torque_si(self.bit_diameter, self.rock_strength, self.depth_of_cut)
+
+    @property
+    def required_torque(self) -> pint.Quantity:
+        """:attr:`torque` as a quantity (ft*lbf), as a driller reads it."""
+        return Q_(self.torque, "N*m").to("ft*lbf")
+
+    def __repr__(self) -> str:
+        """The requirement in oilfield units (its fields are the SI core's floats)."""
+        return (f"Requirement({fmt(Q_(self.bit_diameter, 'm'), 'in')} bit, "
+                f"rock {fmt(Q_(self.rock_strength, 'Pa'), 'ksi')}, "
+                f"{fmt(Q_(self.depth_of_cut, 'm'), 'in')}/rev, {fmt(Q_(self.rotary_speed, 'rad/s'), 'rpm')}, "
+                f"{fmt(Q_(self.temperature, 'K'), 'degC')}, margin {self.margin:g}: "
+                f"{fmt(self.required_torque, 'ft*lbf')})")
 
 
 @dataclass(frozen=True)

@@ -153,3 +153,11 @@ def test_the_reports_design_meets_the_requirement_at_both_temperatures_within_it
     for t in (20, 300):
         r = rating(rd.model, Q_(t, "degC"))
         assert rd.differential_pressure <= r.pressure * (1 + 1e-3), t
+
+
+def test_a_requirement_reads_in_oilfield_units():
+    r = design.requirement(Q_(3.875, "in"), "sierra_white", Q_(0.05, "in/rev"), Q_(200, "rpm"), Q_(20, "degC"))
+    assert r.required_torque.units == Q_(1, "ft*lbf").units
+    assert r.required_torque.m == pytest.approx(Q_(r.torque, "N*m").to("ft*lbf").m, rel=1e-15)
+    assert repr(r) == ("Requirement(3.875 in bit, rock 21.76 ksi, 0.05 in/rev, 200 rpm, 20 °C, margin 1.2: "
+                       "204.2 ft·lbf)")
