@@ -119,7 +119,7 @@ class Run:
         """A few lines: the operating point, its means and efficiencies (the full record is the fields)."""
         eff = lambda x: "-" if x is None else f"{x:.3g}"  # noqa: E731
         return (f"<Run at {self.rotary_speed.to('rpm').m:.4g} rpm: mean torque {self.mean_torque.to('ft*lbf').m:.4g} "
-                f"ft*lbf, supply {self.mean_supply_flow.to('gpm').m:.4g} gpm, shaft {self.shaft_power.to('hp').m:.4g} "
+                f"ft·lbf, supply {self.mean_supply_flow.to('gpm').m:.4g} gpm, shaft {self.shaft_power.to('hp').m:.4g} "
                 f"hp, {self.regime}; efficiencies volumetric {eff(self.volumetric_efficiency)}, mechanical "
                 f"{eff(self.mechanical_efficiency)}, overall {eff(self.efficiency)}>")
 
