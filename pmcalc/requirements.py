@@ -22,7 +22,7 @@ import numpy as np
 import pint
 import sympy as sp
 
-from .core.quantities import arg, number, result
+from .core.quantities import twin
 from .core.symbols import info
 from .equations import numeric
 from .equations.registry import NumericForm
@@ -36,10 +36,6 @@ __all__ = [
     "rock_bit_parameter_si", "specific_energy", "specific_energy_si", "torque_from_parameter",
     "torque_from_parameter_si",
 ]
-
-
-def _factor(factor):
-    return number(factor, "factor", "k_r")
 
 
 def bit_torque_si(d_b, epsilon, delta, factor=1.0):
@@ -77,6 +73,7 @@ def specific_energy_si(T, d_b, delta):
     return numeric(1, "E_s")(T=T, d_b=d_b, delta=delta)
 
 
+@twin(bit_torque_si, "T", bit_diameter="d_b", ucs="epsilon", depth_of_cut="delta", factor="k_r")
 def bit_torque(bit_diameter, ucs, depth_of_cut, *, factor=1.0):
     r"""Minimum torque to drive a drag bit, at minimum specific energy: eq. (2).
 
@@ -86,17 +83,6 @@ def bit_torque(bit_diameter, ucs, depth_of_cut, *, factor=1.0):
     energy (Teale 1965; Detournay and Defourny 1992) and ``factor`` k_r >= 1 for
     the conditions that raise it (bottom-hole pressure, bit wear, heterogeneous
     rock; the paper's minimum is k_r = 1).
-
-    Parameters
-    ----------
-    bit_diameter : Quantity, length, > 0
-    ucs : Quantity, pressure, > 0 (the rock's UCS, epsilon)
-    depth_of_cut : Quantity, length per revolution (e.g. in/rev), > 0
-    factor : float >= 1, keyword only
-
-    Returns
-    -------
-    Quantity in ft*lbf
 
     References
     ----------
@@ -111,27 +97,15 @@ def bit_torque(bit_diameter, ucs, depth_of_cut, *, factor=1.0):
     >>> fmt(bit_torque(Q_(8, "in"), Q_(44, "ksi"), Q_(0.1, "in/rev")), "in*lbf")
     '35200 in·lbf'
     """
-    d = arg(bit_diameter, "bit_diameter", "d_b")
-    eps = arg(ucs, "ucs", "epsilon")
-    delta = arg(depth_of_cut, "depth_of_cut", "delta")
-    return result(bit_torque_si(d, eps, delta, _factor(factor)), "T")
 
 
+@twin(rock_bit_parameter_si, "K_rb", bit_diameter="d_b", ucs="epsilon")
 def rock_bit_parameter(bit_diameter, ucs):
     r"""The rock-bit interaction parameter of Fig. 1a, the torque per unit depth of cut.
 
     .. math:: K_{rb} = \frac{\partial T}{\partial \delta} = \frac{d_b^2 \varepsilon}{8}
 
     obtained by sympy as the derivative of eq. (2) with respect to the depth of cut.
-
-    Parameters
-    ----------
-    bit_diameter : Quantity, length, > 0
-    ucs : Quantity, pressure, > 0
-
-    Returns
-    -------
-    Quantity in ft*lbf per (in/rev): the torque in ft*lbf at a depth of cut of 1 in/rev
 
     References
     ----------
@@ -144,9 +118,6 @@ def rock_bit_parameter(bit_diameter, ucs):
     >>> fmt(rock_bit_parameter(Q_(8, "in"), Q_(44, "ksi")), "ft*lbf/(in/rev)")
     '29330 ft·lbf per in/rev'
     """
-    d = arg(bit_diameter, "bit_diameter", "d_b")
-    eps = arg(ucs, "ucs", "epsilon")
-    return result(rock_bit_parameter_si(d, eps), "K_rb")
 
 
 @cache
@@ -162,22 +133,13 @@ def _torque_from_k():
     return form
 
 
+@twin(torque_from_parameter_si, "T", rock_bit_parameter="K_rb", depth_of_cut="delta", factor="k_r")
 def torque_from_parameter(rock_bit_parameter, depth_of_cut, *, factor=1.0):
     r"""Torque from the rock-bit parameter and the depth of cut (Fig. 1c).
 
     .. math:: T = k_r K_{rb} \delta
 
     eq. (2) with :math:`d_b^2\varepsilon/8` replaced by :math:`K_{rb}` (by sympy substitution).
-
-    Parameters
-    ----------
-    rock_bit_parameter : Quantity, torque per (length per revolution), > 0
-    depth_of_cut : Quantity, length per revolution, > 0
-    factor : float >= 1, keyword only (the requirement factor k_r)
-
-    Returns
-    -------
-    Quantity in ft*lbf
 
     References
     ----------
@@ -190,11 +152,9 @@ def torque_from_parameter(rock_bit_parameter, depth_of_cut, *, factor=1.0):
     >>> fmt(torque_from_parameter(Q_(10000, "ft*lbf/(in/rev)"), Q_(0.05, "in/rev")), "ft*lbf")
     '500 ft·lbf'
     """
-    k = arg(rock_bit_parameter, "rock_bit_parameter", "K_rb")
-    delta = arg(depth_of_cut, "depth_of_cut", "delta")
-    return result(torque_from_parameter_si(k, delta, _factor(factor)), "T")
 
 
+@twin(depth_of_cut_si, "delta", rate_of_penetration="ROP", rotary_speed="N_m")
 def depth_of_cut(rate_of_penetration, rotary_speed):
     r"""Depth of cut per revolution, eq. (3).
 
@@ -204,15 +164,6 @@ def depth_of_cut(rate_of_penetration, rotary_speed):
 
     The result is a length *per revolution*: convert it with ``.to("in/rev")``;
     pint's ``.to("in")`` would divide it by 2*pi (a revolution is 2*pi rad to pint).
-
-    Parameters
-    ----------
-    rate_of_penetration : Quantity, length per time, > 0
-    rotary_speed : Quantity, revolutions (angle) per time, > 0 (rpm, rev/s, rad/s; not Hz)
-
-    Returns
-    -------
-    Quantity in in/rev
 
     References
     ----------
@@ -224,24 +175,13 @@ def depth_of_cut(rate_of_penetration, rotary_speed):
     >>> depth_of_cut(Q_(60, "ft/hr"), Q_(120, "rpm"))
     <Quantity(0.1, 'inch / turn')>
     """
-    rop = arg(rate_of_penetration, "rate_of_penetration", "ROP")
-    n = arg(rotary_speed, "rotary_speed", "N_m")
-    return result(depth_of_cut_si(rop, n), "delta")
 
 
+@twin(rate_of_penetration_si, "ROP", depth_of_cut="delta", rotary_speed="N_m")
 def rate_of_penetration(depth_of_cut, rotary_speed):
     r"""Rate of penetration from depth of cut and rotary speed, eq. (3) solved for ROP.
 
     .. math:: \mathrm{ROP} = \delta N_m
-
-    Parameters
-    ----------
-    depth_of_cut : Quantity, length per revolution, > 0
-    rotary_speed : Quantity, revolutions per time, > 0
-
-    Returns
-    -------
-    Quantity in ft/hr
 
     References
     ----------
@@ -253,26 +193,15 @@ def rate_of_penetration(depth_of_cut, rotary_speed):
     >>> rate_of_penetration(Q_(0.1, "in/rev"), Q_(120, "rpm"))
     <Quantity(60.0, 'foot / hour')>
     """
-    delta = arg(depth_of_cut, "depth_of_cut", "delta")
-    n = arg(rotary_speed, "rotary_speed", "N_m")
-    return result(rate_of_penetration_si(delta, n), "ROP")
 
 
+@twin(motor_power_si, "P_m", torque="T", rotary_speed="N_m")
 def motor_power(torque, rotary_speed):
     r"""Rotary power delivered by the motor, eq. (4).
 
     .. math:: P_m = 2\pi T N_m
         \quad\Longleftrightarrow\quad
         P_m\,[\mathrm{hp}] = \frac{2\pi\,T\,[\mathrm{ft\,lbf}]\,N_m\,[\mathrm{rpm}]}{60\cdot 550}
-
-    Parameters
-    ----------
-    torque : Quantity, torque, >= 0
-    rotary_speed : Quantity, revolutions per time, > 0
-
-    Returns
-    -------
-    Quantity in hp (the motor's output; its hydraulic input is larger by 1/efficiency)
 
     References
     ----------
@@ -286,27 +215,15 @@ def motor_power(torque, rotary_speed):
     >>> round(motor_power(Q_(5252.113, "ft*lbf"), Q_(100, "rpm")).magnitude, 3)
     100.0
     """
-    t = arg(torque, "torque", "T")
-    n = arg(rotary_speed, "rotary_speed", "N_m")
-    return result(motor_power_si(t, n), "P_m")
 
 
+@twin(specific_energy_si, "E_s", torque="T", bit_diameter="d_b", depth_of_cut="delta")
 def specific_energy(torque, bit_diameter, depth_of_cut):
     r"""Specific energy of rotary drilling, eq. (1).
 
     .. math:: E_s = \frac{\int_0^{2\pi} T\,d\theta}{V_r} = \frac{8 T}{d_b^2 \delta}
 
     the rotary work of one revolution over the rock volume it removes.
-
-    Parameters
-    ----------
-    torque : Quantity, torque, >= 0
-    bit_diameter : Quantity, length, > 0
-    depth_of_cut : Quantity, length per revolution, > 0
-
-    Returns
-    -------
-    Quantity in psi
 
     References
     ----------
@@ -318,10 +235,6 @@ def specific_energy(torque, bit_diameter, depth_of_cut):
     >>> specific_energy(Q_(35200, "in*lbf"), Q_(8, "in"), Q_(0.1, "in/rev")).to("ksi")
     <Quantity(44.0, 'kip_per_square_inch')>
     """
-    t = arg(torque, "torque", "T")
-    d = arg(bit_diameter, "bit_diameter", "d_b")
-    delta = arg(depth_of_cut, "depth_of_cut", "delta")
-    return result(specific_energy_si(t, d, delta), "E_s")
 
 
 def largest_bit_si(T, epsilon, delta, factor=1.0):
@@ -329,21 +242,11 @@ def largest_bit_si(T, epsilon, delta, factor=1.0):
     return numeric(2, "d_b")(T=T / factor, epsilon=epsilon, delta=delta)
 
 
+@twin(largest_bit_si, "d_b", torque=("T", {"low": 0.0}), ucs="epsilon", depth_of_cut="delta", factor="k_r")
 def largest_bit(torque, ucs, depth_of_cut, *, factor=1.0):
     r"""The largest drag bit a torque turns in a rock at a depth of cut: eq. (2) solved for the diameter.
 
     .. math:: d_b = \sqrt{\frac{8 T}{k_r \varepsilon \delta}}
-
-    Parameters
-    ----------
-    torque : Quantity, torque, > 0
-    ucs : Quantity, pressure, > 0
-    depth_of_cut : Quantity, length per revolution, > 0
-    factor : float >= 1, keyword only
-
-    Returns
-    -------
-    Quantity in in
 
     Examples
     --------
@@ -353,10 +256,6 @@ def largest_bit(torque, ucs, depth_of_cut, *, factor=1.0):
     >>> round(largest_bit(Q_(35200, "in*lbf"), Q_(44, "ksi"), Q_(0.1, "in/rev")).to("in").m, 9)
     8.0
     """
-    t = arg(torque, "torque", "T", low=0.0)
-    eps = arg(ucs, "ucs", "epsilon")
-    delta = arg(depth_of_cut, "depth_of_cut", "delta")
-    return result(largest_bit_si(t, eps, delta, _factor(factor)), "d_b")
 
 
 @dataclass(frozen=True)

@@ -126,3 +126,103 @@ def friction(value, name: str = "friction"):
     """
     # mu = 1 would put the friction angle at 45 deg, where eq. (15) wedges at every useful angle.
     return number(value, name, "mu", high_inclusive=False)
+
+
+# -- generated unit twins ---------------------------------------------------------------------------------------
+def _range_text(meta, narrow: dict) -> str:
+    low, high = narrow.get("low", meta.low), narrow.get("high", meta.high)
+    lo_inc = narrow.get("low_inclusive", meta.low_inclusive)
+    hi_inc = narrow.get("high_inclusive", meta.high_inclusive)
+    if not meta.unit:
+        show = float
+    elif Q_(0.0, meta.unit).to(meta.si).magnitude != 0:  # degC: an offset, not a factor
+        def show(v):
+            return float(Q_(v, meta.si).to(meta.unit).magnitude)
+    else:
+        factor = float(Q_(1.0, meta.si).to(meta.unit).magnitude)
+
+        def show(v):
+            return v * factor
+    from .units import label, sigfig
+
+    lo = f"{'[' if lo_inc else '('}{sigfig(show(low)) if math.isfinite(low) else '-inf'}"
+    hi = f"{sigfig(show(high)) if math.isfinite(high) else 'inf'}{']' if hi_inc else ')'}"
+    return f"{lo}, {hi}" + (f" {label(meta.unit)}" if meta.unit else "")
+
+
+def twin(si_function, returns: str, **parameters):
+    """A decorator that generates a quantity function (or method) from its SI twin and the symbol table.
+
+    The decorated function is a stub: its signature (names, defaults, keyword-only markers) and its docstring
+    (summary, equation, references, examples) are kept; its body is not run. Each parameter named in
+    ``parameters`` is converted by :func:`arg` against its symbol's range (``name="key"``, or
+    ``name=("key", {"low": ...})`` to narrow it as :func:`arg` does), or by a converter (``name=callable``, taking
+    the value and the parameter's name and returning SI floats; its docstring's first line describes it). The SI
+    twin is called with the converted arguments in the stub's order (``self`` first for a method, where
+    ``si_function`` is the twin's name as a string) and its result returned as a quantity of symbol ``returns``
+    (:func:`result`). A numpydoc ``Parameters`` and ``Returns`` block, with each symbol's meaning, unit and valid
+    range, is generated into the docstring, after its summary: units are written once, in the symbol table.
+
+    This is what :mod:`fluids` does with its units wrapper (Bell, fluids.units), here from pmcalc's own symbols.
+    """
+    import functools
+    import inspect
+
+    from .units import label
+
+    def decorate(stub):
+        sig = inspect.signature(stub)
+        names = list(sig.parameters)
+        method = bool(names) and names[0] == "self"
+        params = names[1:] if method else names
+        missing = [p for p in params if p not in parameters]
+        unknown = [p for p in parameters if p not in params]
+        if missing or unknown:
+            raise TypeError(f"twin of {stub.__qualname__}: no converter for {missing}, no parameter {unknown}")
+        converters, lines = {}, ["", "Parameters", "----------"]
+        for p in params:
+            spec = parameters[p]
+            default = sig.parameters[p].default
+            tail = "" if default is inspect.Parameter.empty else f", default {default!r}"
+            if callable(spec):
+                converters[p] = spec
+                doc = (inspect.getdoc(spec) or "").splitlines()
+                lines += [f"{p} : {doc[0] if doc else 'see the summary'}{tail}"]
+                continue
+            key, narrow = (spec, {}) if isinstance(spec, str) else spec
+            meta = info(key)
+            converters[p] = functools.partial(_convert, key=key, narrow=narrow)
+            kind = f"Quantity ({label(meta.unit)})" if meta.unit else "float"
+            lines += [f"{p} : {kind}{tail}", f"    {meta.meaning} ({key}), valid {_range_text(meta, narrow)}"]
+        out = info(returns)
+        lines += ["", "Returns", "-------", f"Quantity ({label(out.unit)})" if out.unit else "float",
+                  f"    {out.meaning} ({returns})"]
+        doc = inspect.getdoc(stub) or ""
+        # numpydoc's order: the summary and its description, then Parameters and Returns, then the other sections
+        import re
+
+        found = re.search(r"^(References|Examples|Notes|See Also|Raises)\n-{3,}$", doc, flags=re.M)
+        head, rest = (doc[:found.start()].rstrip("\n"), doc[found.start():]) if found else (doc.rstrip("\n"), "")
+        block = "\n".join(lines)
+
+        @functools.wraps(stub)
+        def wrapper(*args, **kwargs):
+            bound = sig.bind(*args, **kwargs)
+            bound.apply_defaults()
+            values = [converters[p](bound.arguments[p], p) for p in params]
+            if method:
+                core = getattr(bound.arguments["self"], si_function)
+                return result(core(*values), returns)
+            return result(si_function(*values), returns)
+
+        wrapper.__doc__ = head + "\n" + block + ("\n\n" + rest if rest else "")
+        wrapper.__twin_of__ = si_function if isinstance(si_function, str) else si_function.__name__
+        return wrapper
+
+    return decorate
+
+
+def _convert(value, name, *, key, narrow):
+    if not info(key).unit:  # a dimensionless symbol: a number or a dimensionless quantity
+        return number(value, name, key, **narrow)
+    return arg(value, name, key, **narrow)
