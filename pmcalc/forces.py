@@ -34,7 +34,7 @@ from functools import cache
 
 import numpy as np
 
-from .core.quantities import arg, result
+from .core.quantities import arg, result, twin
 from .core.quantities import friction as friction_coefficient
 from .core.units import Q_
 from .equations import numeric
@@ -222,6 +222,8 @@ def normal_force(axial_force, pressure_angle, friction):
     return result(normal_si(F_A, phi, mu), "N")
 
 
+@twin(piston_reaction_si, "F_R", forward_pressure="p_1", back_pressure="p_2", piston_area="A_p", piston_mass="m_p",
+      acceleration="zddot")
 def piston_reaction(forward_pressure, back_pressure, piston_area, piston_mass, acceleration):
     r"""Load reaction of the piston at the harmonic drive, eq. (11).
 
@@ -229,17 +231,6 @@ def piston_reaction(forward_pressure, back_pressure, piston_area, piston_mass, a
 
     with the acceleration in time (:meth:`pmcalc.kinematics.CamLaw.acceleration_in_time`).
     The axial force on the drive is F_A = F_R.
-
-    Parameters
-    ----------
-    forward_pressure, back_pressure : Quantity, pressure (p_1, p_2)
-    piston_area : Quantity, area, > 0
-    piston_mass : Quantity, mass, > 0
-    acceleration : Quantity, length / time**2 (z-double-dot)
-
-    Returns
-    -------
-    Quantity in lbf
 
     References
     ----------
@@ -252,12 +243,6 @@ def piston_reaction(forward_pressure, back_pressure, piston_area, piston_mass, a
     >>> round(F.to("lbf").m, 6)
     1800.0
     """
-    p_1 = arg(forward_pressure, "forward_pressure", "p_1")
-    p_2 = arg(back_pressure, "back_pressure", "p_2")
-    A_p = arg(piston_area, "piston_area", "A_p")
-    m_p = arg(piston_mass, "piston_mass", "m_p")
-    zdd = arg(acceleration, "acceleration", "zddot")
-    return result(piston_reaction_si(A_p, p_1, p_2, m_p, zdd), "F_R")
 
 
 def friction_angle(friction):

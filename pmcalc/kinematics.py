@@ -37,7 +37,7 @@ from functools import cache
 import numpy as np
 import sympy as sp
 
-from .core.quantities import angle, arg, count, speed
+from .core.quantities import angle, arg, count, speed, twin
 from .core.symbols import sym
 from .core.units import Q_
 from .equations import numeric
@@ -173,21 +173,21 @@ class CamLaw:
         return float(np.abs(self.acceleration_si(th)).max())
 
     # -- public: quantities in, quantities out ---------------------------------------------------
+    @twin("displacement_si", "z", theta=angle)
     def displacement(self, theta):
         """Piston displacement z from the bottom dwell (in); eq. (5) for the harmonic law."""
-        return Q_(self.displacement_si(angle(theta)), "m").to("in")
 
+    @twin("velocity_si", "v", theta=angle)
     def velocity(self, theta):
         """dz/dtheta (in/rad); eq. (6) for the harmonic law."""
-        return Q_(self.velocity_si(angle(theta)), "m/rad").to("in/rad")
 
+    @twin("acceleration_si", "a", theta=angle)
     def acceleration(self, theta):
         """d2z/dtheta2 (in/rad**2); eq. (7) for the harmonic law."""
-        return Q_(self.acceleration_si(angle(theta)), "m/rad**2").to("in/rad**2")
 
+    @twin("pressure_angle_si", "phi", theta=angle)
     def pressure_angle(self, theta):
         """phi = atan(v / r) (deg), positive on the rise and negative on the return; eq. (9)."""
-        return Q_(self.pressure_angle_si(angle(theta)), "rad").to("deg")
 
     def velocity_in_time(self, theta, rotary_speed):
         """dz/dt = v omega at a constant rotary speed (in/s)."""

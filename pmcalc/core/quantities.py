@@ -154,12 +154,12 @@ def twin(si_function, returns: str, **parameters):
     """A decorator that generates a quantity function (or method) from its SI twin and the symbol table.
 
     The decorated function is a stub: its signature (names, defaults, keyword-only markers) and its docstring
-    (summary, equation, references, examples) are kept; its body is not run. Each parameter named in
-    ``parameters`` is converted by :func:`arg` against its symbol's range (``name="key"``, or
-    ``name=("key", {"low": ...})`` to narrow it as :func:`arg` does), or by a converter (``name=callable``, taking
-    the value and the parameter's name and returning SI floats; its docstring's first line describes it). The SI
-    twin is called with the converted arguments in the stub's order (``self`` first for a method, where
-    ``si_function`` is the twin's name as a string) and its result returned as a quantity of symbol ``returns``
+    (summary, equation, references, examples) are kept; its body is not run. Each parameter named in ``parameters``
+    is converted by :func:`arg` against its symbol's range (``name="key"``, or ``name=("key", {"low": ...})`` to
+    narrow it as :func:`arg` does), or by a converter (``name=callable``, taking the value and the parameter's name
+    and returning SI floats; its docstring's first line describes it). The SI twin is called with the converted
+    arguments, by keyword where its parameters are named for the symbols, else in the stub's order (a method's twin,
+    named by ``si_function`` as a string, on ``self``) and its result returned as a quantity of symbol ``returns``
     (:func:`result`). A numpydoc ``Parameters`` and ``Returns`` block, with each symbol's meaning, unit and valid
     range, is generated into the docstring, after its summary: units are written once, in the symbol table.
 
@@ -205,6 +205,13 @@ def twin(si_function, returns: str, **parameters):
         head, rest = (doc[:found.start()].rstrip("\n"), doc[found.start():]) if found else (doc.rstrip("\n"), "")
         block = "\n".join(lines)
 
+        # The SI twin's arguments: by keyword where its parameters are named for the symbols (eq. 11's A_p, p_1,
+        # ...), else in the stub's order.
+        keys = [parameters[p] if isinstance(parameters[p], str) else
+                (parameters[p][0] if isinstance(parameters[p], tuple) else None) for p in params]
+        si_names = set() if method else set(inspect.signature(si_function).parameters)
+        by_keyword = not method and all(k in si_names for k in keys)
+
         @functools.wraps(stub)
         def wrapper(*args, **kwargs):
             bound = sig.bind(*args, **kwargs)
@@ -213,6 +220,8 @@ def twin(si_function, returns: str, **parameters):
             if method:
                 core = getattr(bound.arguments["self"], si_function)
                 return result(core(*values), returns)
+            if by_keyword:
+                return result(si_function(**dict(zip(keys, values, strict=True))), returns)
             return result(si_function(*values), returns)
 
         wrapper.__doc__ = head + "\n" + block + ("\n\n" + rest if rest else "")
