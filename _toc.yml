@@ -6,6 +6,7 @@ parts:
   - caption: Reference
     chapters:
       - file: chapters/nomenclature
+      - file: chapters/glossary
   - caption: The report
     numbered: true
     chapters:

@@ -189,3 +189,56 @@ def test_the_report_tells_no_history():
             at = f"line {text.count(chr(10), 0, offset) + 1}" if where == "file" else where
             bad.append(f"{name}, {at}: {phrase!r}")
     assert not bad, "development history in the report's prose:\n" + "\n".join(sorted(set(bad)))
+
+
+# A chapter's opening paragraph of findings: the numbers a model computes are glued, never typed. Typed, it may name
+# only the report's stated conditions (20 C, 300 C, 200 rpm), the book's chapters and the reference PDM's name.
+FINDINGS = re.compile(r"^\*\*What this (?:chapter|appendix) finds\.\*\*(.*)$", re.M | re.S)
+_MARKUP = re.compile(r"\{[\w:-]+\}`[^`]*`|`[^`]*`|\$[^$]*\$")
+_STATED = re.compile(r"\b(?:20|300) C\b|\b200 rpm\b|\bchapters? \d+(?:,? (?:and|to) \d+)?\b|\b288-56-3\b")
+
+
+def findings() -> list[tuple[str, str]]:
+    """(chapter, paragraph) of each chapter's opening paragraph of findings, in its first markdown cell."""
+    found = []
+    for path in sorted((ROOT / "chapters").glob("*.ipynb")):
+        cells = [c for c in json.loads(path.read_text(encoding="utf-8"))["cells"] if c["cell_type"] == "markdown"]
+        for paragraph in "".join(cells[0]["source"]).split("\n\n") if cells else []:
+            if FINDINGS.match(paragraph):
+                found.append((path.name, paragraph))
+    return found
+
+
+def typed_numbers(paragraph: str) -> list[str]:
+    """The numbers of a paragraph that are typed: outside its roles (glue, references), code and math."""
+    words = _STATED.sub("", _MARKUP.sub("", " ".join(paragraph.split())))
+    return re.findall(r"\d[\d.,/-]*", words)
+
+
+def test_a_typed_number_is_caught_and_a_glued_one_passes():
+    assert typed_numbers("**What this chapter finds.** It is rated 487.7 psi at 20 C.") == ["487.7"]
+    assert not typed_numbers("**What this chapter finds.** It is rated {glue:text}`r` at 20 C ({ref}`eq. (2) <eq-2>`).")
+
+
+def test_the_findings_glue_their_numbers_in_two_to_four_sentences():
+    found = findings()
+    assert len(found) >= 10, [name for name, _ in found]
+    for name, paragraph in found:
+        assert not typed_numbers(paragraph), (name, typed_numbers(paragraph))
+        body = FINDINGS.match(paragraph).group(1)
+        sentences = len(re.findall(r"[.;:]?[.](?=\s|$)", _MARKUP.sub("x", body)))
+        assert 2 <= sentences <= 4, (name, sentences)
+
+
+def test_every_term_linked_is_in_the_glossary():
+    glossary = (ROOT / "chapters" / "glossary.md").read_text(encoding="utf-8")
+    block = glossary.split("```{glossary}", 1)[1].split("\n```", 1)[0]
+    terms = {line.strip().lower() for line in block.splitlines() if line.strip() and not line.startswith(" ")}
+    linked = []
+    for name, _, text in prose():
+        for m in re.finditer(r"\{term\}`([^`]*)`", text):
+            target = re.search(r"<([^>]+)>$", m.group(1))
+            linked.append((name, (target.group(1) if target else m.group(1)).strip().lower()))
+    assert linked
+    missing = [(name, t) for name, t in linked if t not in terms]
+    assert not missing, missing
