@@ -26,12 +26,14 @@ _vendor/mathjax/tex-chtml.js: $(STAMP)
 ## book: build the HTML report in _build/html (warnings and cell errors are fatal)
 book: $(STAMP) _vendor/mathjax/tex-chtml.js
 	$(VENV)/bin/jupyter-book build . -W -n --keep-going
+	$(PY) tools/downloads.py _build/html
 
 ## pdf: build the book, then print it with headless Chromium to _build/pdf/piston-motor-report.pdf
 ## (page screenshots by pdftoppm in _build/pdf/pages/). Needs Debian's chromium and poppler-utils:
 ## apt-get install chromium poppler-utils (without Chromium it stops and says so)
 pdf: book
 	$(PY) tools/print_pdf.py _build/html _build/pdf/piston-motor-report.pdf
+	$(PY) tools/downloads.py _build/html --pdf _build/pdf/piston-motor-report.pdf
 
 lint: $(STAMP)
 	$(VENV)/bin/ruff check .

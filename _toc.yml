@@ -7,6 +7,7 @@ parts:
     chapters:
       - file: chapters/nomenclature
       - file: chapters/glossary
+      - file: downloads
   - caption: The report
     numbered: true
     chapters:

@@ -1,10 +1,13 @@
 """nbval's settings for the chapters: a glued figure's image (myst-nb's record of it) is not compared, as nbval
-compares no plain figure's PNG either. The stored chapters keep text outputs only (tools/execute_notebooks.py);
-the printed summary beside each figure is what nbval holds to the code."""
+compares no plain figure's PNG either, nor a figure's data for the downloads (pmcalc.report.downloads). The stored
+chapters keep text outputs only (tools/execute_notebooks.py); the printed summary beside each figure is what nbval
+holds to the code."""
 
 import nbval.plugin
 
-IMAGE_RECORDS = ("application/papermill.record/image/png",)
+IMAGE_RECORDS = ("application/papermill.record/image/png",
+                 # a figure's data (pmcalc.report.downloads), which the stored chapters do not keep
+                 "text/csv", "application/papermill.record/text/csv")
 
 
 def pytest_collectstart(collector):

@@ -13,7 +13,9 @@ from pathlib import Path
 import nbformat
 from nbclient import NotebookClient
 
-IMAGES = ("image/png", "image/svg+xml", "image/jpeg", "application/pdf", "application/papermill.record/image/png")
+IMAGES = ("image/png", "image/svg+xml", "image/jpeg", "application/pdf", "application/papermill.record/image/png",
+          # a figure's data for the downloads (pmcalc.report.downloads): the book build writes it again
+          "text/csv", "application/papermill.record/text/csv")
 
 
 def strip_images(nb) -> int:

@@ -43,6 +43,10 @@ FOOTER = ('<div style="width:100%; font-size:8pt; color:#555; text-align:center;
           '<span class="pageNumber"></span></div>')
 
 
+#: Pages of the book that are for the screen alone: the downloads (links to files) are not printed.
+SCREEN_ONLY = ("downloads",)
+
+
 def toc_pages(toc_file: Path = ROOT / "_toc.yml") -> list[str]:
     """The documents of the table of contents in reading order (without suffix): the root, then each part's."""
     toc = yaml.safe_load(toc_file.read_text(encoding="utf-8"))
@@ -200,7 +204,7 @@ def print_pdf(book_html: Path, out: Path) -> dict:
     if not (os.path.isfile(CHROMIUM) or shutil.which(CHROMIUM)):
         raise SystemExit(f"no Chromium at {CHROMIUM}: apt-get install chromium")
     start = time.perf_counter()
-    docs = toc_pages()
+    docs = [d for d in toc_pages() if d not in SCREEN_ONLY]
     out.parent.mkdir(parents=True, exist_ok=True)
     # Served from the build folder, the combined document beside the HTML (so its addresses resolve as the book's).
     work = Path(tempfile.mkdtemp(prefix=".print-", dir=book_html.parent))

@@ -8,3 +8,8 @@
 
 This is the only layer that imports matplotlib, ipywidgets or IPython.
 """
+
+from . import downloads
+
+# In a chapter's kernel every figure shown carries its data as text/csv (the book's downloads); elsewhere a no-op.
+downloads.register()

@@ -10,7 +10,8 @@ import pytest
 
 CHAPTERS = Path(__file__).resolve().parents[2] / "chapters"
 NOTEBOOKS = sorted(CHAPTERS.glob("*.ipynb"))
-IMAGES = ("image/png", "image/svg+xml", "image/jpeg", "application/pdf", "application/papermill.record/image/png")
+IMAGES = ("image/png", "image/svg+xml", "image/jpeg", "application/pdf", "application/papermill.record/image/png",
+          "text/csv", "application/papermill.record/text/csv")
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=[p.name for p in NOTEBOOKS])
