@@ -66,6 +66,7 @@ sphinx:
       - [html, application/vnd.jupyter.widget-view+json, null]
       # a figure's data (pmcalc.report.downloads) goes to the downloads, not into the page
       - [html, text/csv, null]
+      - [html, application/vnd.pmcalc.fonts+json, null]
     # MathJax 3 from the book's own files (tools/vendor_mathjax.py copies it to _vendor/,
     # html_extra_path puts it at the site root), not from a CDN. The path is relative to _static.
     mathjax_path: ../mathjax/tex-chtml.js

@@ -7,7 +7,8 @@ import nbval.plugin
 
 IMAGE_RECORDS = ("application/papermill.record/image/png",
                  # a figure's data (pmcalc.report.downloads), which the stored chapters do not keep
-                 "text/csv", "application/papermill.record/text/csv")
+                 "text/csv", "application/papermill.record/text/csv",
+                 "application/vnd.pmcalc.fonts+json", "application/papermill.record/application/vnd.pmcalc.fonts+json")
 
 
 def pytest_collectstart(collector):

@@ -43,8 +43,22 @@ def markdown_table(text: str):
     return m.group(1), [cells[0]] + cells[2:]  # the header, then the rows (the alignment row dropped)
 
 
-def collect(executed: Path):
-    """Per chapter: its figures' CSV texts by name, and its tables (title, rows)."""
+FONTS = "application/vnd.pmcalc.fonts+json"
+#: The printed report's column (673 CSS px at 96 px/in) and the height a figure may take (_static/print.css).
+PDF_WIDTH_IN, PDF_HEIGHT_IN = 673 / 96, 20 / 2.54
+
+
+def readable(audit: dict) -> dict:
+    """A figure's font audit with the size its smallest text prints at in the PDF, where the figure is scaled to
+    the column (and to the page's figure height)."""
+    scale = min(1.0, PDF_WIDTH_IN / audit["width_in"], PDF_HEIGHT_IN / audit["height_in"])
+    return {**audit, "pdf_scale": round(scale, 3),
+            "pdf_min_pt": None if audit["min_pt"] is None else round(audit["min_pt"] * scale, 2)}
+
+
+def collect(executed: Path, fonts: dict | None = None):
+    """Per chapter: its figures' CSV texts by name, and its tables (title, rows); ``fonts`` collects each figure's
+    font audit by name."""
     out = {}
     for nb_path in sorted(executed.glob("*.ipynb")):
         nb = json.loads(nb_path.read_text())
@@ -58,6 +72,10 @@ def collect(executed: Path):
                     figures[name] = "".join(data["text/csv"])
                 if "application/papermill.record/text/csv" in data and glued:
                     figures[glued] = "".join(data["application/papermill.record/text/csv"])
+                if fonts is not None and FONTS in data and name:
+                    fonts[name] = {"chapter": nb_path.stem, **readable(data[FONTS])}
+                if fonts is not None and "application/papermill.record/" + FONTS in data and glued:
+                    fonts[glued] = {"chapter": nb_path.stem, **readable(data["application/papermill.record/" + FONTS])}
                 if "text/markdown" in data:
                     table = markdown_table("".join(data["text/markdown"]))
                     if table:
@@ -102,7 +120,9 @@ def main():
     (target / "figures").mkdir(parents=True)
     (target / "tables").mkdir()
     shutil.copytree(ROOT / "data", target / "data")
-    found = collect(executed)
+    fonts = {}
+    found = collect(executed, fonts)
+    (target / "fonts.json").write_text(json.dumps(fonts, indent=1) + "\n", encoding="utf-8")
     items = []
     for chapter, (figures, tables) in found.items():
         for name, text in figures.items():

@@ -15,7 +15,8 @@ from nbclient import NotebookClient
 
 IMAGES = ("image/png", "image/svg+xml", "image/jpeg", "application/pdf", "application/papermill.record/image/png",
           # a figure's data for the downloads (pmcalc.report.downloads): the book build writes it again
-          "text/csv", "application/papermill.record/text/csv")
+          "text/csv", "application/papermill.record/text/csv",
+          "application/vnd.pmcalc.fonts+json", "application/papermill.record/application/vnd.pmcalc.fonts+json")
 
 
 def strip_images(nb) -> int:

@@ -14,7 +14,10 @@ import io
 
 import numpy as np
 
-__all__ = ["figure_csv", "register"]
+__all__ = ["FONTS_MIME", "figure_csv", "figure_fonts", "register"]
+
+#: The mime type of a figure's font audit (:func:`figure_fonts`) in the executed chapters.
+FONTS_MIME = "application/vnd.pmcalc.fonts+json"
 
 COLUMNS = ("panel", "x label", "y label", "series", "x", "y")
 
@@ -58,6 +61,21 @@ def figure_csv(fig) -> str:
     return buffer.getvalue()
 
 
+def figure_fonts(fig) -> dict:
+    """What decides whether a figure's words can be read once it is scaled to a page: its size as saved (the tight
+    box the inline backend crops it to, in inches) and its smallest visible text (points, and the text)."""
+    from matplotlib.text import Text
+
+    renderer = fig.canvas.get_renderer()
+    box = fig.get_tightbbox(renderer)
+    texts = [t for t in fig.findobj(Text) if t.get_visible() and t.get_text().strip() and t.figure is fig
+             and t.get_window_extent(renderer).width > 0]
+    smallest = min(texts, key=lambda t: t.get_fontsize(), default=None)
+    return {"width_in": round(float(box.width), 3), "height_in": round(float(box.height), 3),
+            "min_pt": None if smallest is None else round(float(smallest.get_fontsize()), 2),
+            "smallest": "" if smallest is None else smallest.get_text()[:60]}
+
+
 def register(ip=None) -> bool:
     """Add :func:`figure_csv` to the running IPython's display formatters (``text/csv`` for matplotlib figures);
     False outside IPython."""
@@ -84,8 +102,22 @@ def register(ip=None) -> bool:
 
                 return figure_csv(obj) if self.enabled and isinstance(obj, Figure) else None
 
+        class FontsFormatter(BaseFormatter):
+            """The font audit of a matplotlib figure (:func:`figure_fonts`), decided by the object's type."""
+
+            format_type = FONTS_MIME
+            print_method = "_repr_pmcalc_fonts_"
+            _return_type = dict
+
+            def __call__(self, obj):
+                from matplotlib.figure import Figure
+
+                return figure_fonts(obj) if self.enabled and isinstance(obj, Figure) else None
+
         formatters["text/csv"] = CSVFormatter(parent=ip.display_formatter)
+        formatters[FONTS_MIME] = FontsFormatter(parent=ip.display_formatter)
     # display() computes only the active types (set when the shell started): add ours
-    if "text/csv" not in ip.display_formatter.active_types:
-        ip.display_formatter.active_types = [*ip.display_formatter.active_types, "text/csv"]
+    missing = [m for m in ("text/csv", FONTS_MIME) if m not in ip.display_formatter.active_types]
+    if missing:
+        ip.display_formatter.active_types = [*ip.display_formatter.active_types, *missing]
     return True
