@@ -75,10 +75,11 @@ def _heading(tag) -> str:
     return " ".join(tag.get_text(" ").split())
 
 
-def combine(book_html: Path, docs: list[str], site: str = "/html/") -> tuple[str, list]:
+def combine(book_html: Path, docs: list[str], site: str = "/html/", pages: dict | None = None) -> tuple[str, list]:
     """One HTML document of the articles of ``docs``, resources addressed from the site root ``site``, every id
     made unique (``<doc>--<id>``) and every link between the pages turned into a link inside the document; a
-    linked table of contents in front. Returns it and the outline: [(title, anchor, [(section, anchor), ...])]."""
+    linked table of contents in front, with each entry's page number where ``pages`` (anchor -> number) gives it.
+    Returns it and the outline: [(title, anchor, [(section, anchor), ...])]."""
     first = BeautifulSoup((book_html / f"{docs[0]}.html").read_text(encoding="utf-8"), "html.parser")
     head = first.head
     # Keep the stylesheets and MathJax (its configuration and the vendored script); the theme's scripts only
@@ -130,10 +131,15 @@ def combine(book_html: Path, docs: list[str], site: str = "/html/") -> tuple[str
         sections.append(f'<section class="pmcalc-print-page" id="{_key(doc)}">{article.decode_contents()}</section>')
     # The contents: each page of the table of contents and its sections, linked (so that each is a destination of
     # the PDF, which the outline points at).
+    def number(anchor):
+        n = (pages or {}).get(anchor)
+        return f'<span class="pmcalc-page">{n}</span>' if n is not None else ""
+
     items = []
     for title, anchor, subs in outline:
-        inner = "".join(f'<li><a href="#{a}">{html.escape(t)}</a></li>' for t, a in subs)
-        items.append(f'<li><a href="#{anchor}">{html.escape(title)}</a>{f"<ul>{inner}</ul>" if inner else ""}</li>')
+        inner = "".join(f'<li><a href="#{a}">{html.escape(t)}</a>{number(a)}</li>' for t, a in subs)
+        items.append(f'<li><a href="#{anchor}">{html.escape(title)}</a>{number(anchor)}'
+                     f'{f"<ul>{inner}</ul>" if inner else ""}</li>')
     contents = (f'<section class="pmcalc-print-page pmcalc-print-contents" id="pmcalc-contents">'
                 f'<p class="pmcalc-print-contents-title">Contents</p>'
                 f'<ul>{"".join(items)}</ul></section>')
@@ -197,6 +203,19 @@ READY = """async () => {
 }"""
 
 
+def body_pages(body: Path, anchors: list[str]) -> dict:
+    """The page number (the footer's: 1 on the body's first page) of each anchor in a printed body."""
+    reader = PdfReader(str(body))
+    dests = reader.named_destinations
+    out = {}
+    for anchor in anchors:
+        if anchor == "pmcalc-contents":
+            out[anchor] = 1
+        elif "/" + anchor in dests:
+            out[anchor] = reader.get_destination_page_number(dests["/" + anchor]) + 1
+    return out
+
+
 def print_pdf(book_html: Path, out: Path) -> dict:
     """Print the report to ``out``; returns what the print found (pages, seconds, formulas typeset)."""
     from playwright.sync_api import sync_playwright
@@ -211,6 +230,7 @@ def print_pdf(book_html: Path, out: Path) -> dict:
     try:
         document, outline = combine(book_html, docs, site=f"/{book_html.name}/")
         (work / "report.html").write_text(document, encoding="utf-8")
+        anchors = [a for _, anchor, subs in outline for a in (anchor, *(x for _, x in subs))]
         (work / "title.html").write_text(title_page(), encoding="utf-8")
         outside: list[str] = []
         errors: list[str] = []
@@ -234,13 +254,29 @@ def print_pdf(book_html: Path, out: Path) -> dict:
                 page.goto(f"{base}/{rel}/title.html", wait_until="networkidle")
                 page.pdf(path=str(work / "title.pdf"), format="A4", print_background=True, margin=MARGIN)
                 page.emulate_media(media="print")
-                page.goto(f"{base}/{rel}/report.html", wait_until="networkidle", timeout=120_000)
-                state = page.evaluate(READY)
-                if state["untypeset"] or state["broken"]:
-                    raise SystemExit(f"the print is not ready: {state}")
-                page.pdf(path=str(work / "body.pdf"), format="A4", print_background=True, margin=MARGIN,
-                         display_header_footer=True, header_template="<span></span>", footer_template=FOOTER,
-                         tagged=True, prefer_css_page_size=False)
+
+                def body_pdf():
+                    page.goto(f"{base}/{rel}/report.html", wait_until="networkidle", timeout=120_000)
+                    ready = page.evaluate(READY)
+                    if ready["untypeset"] or ready["broken"]:
+                        raise SystemExit(f"the print is not ready: {ready}")
+                    page.pdf(path=str(work / "body.pdf"), format="A4", print_background=True, margin=MARGIN,
+                             display_header_footer=True, header_template="<span></span>", footer_template=FOOTER,
+                             tagged=True, prefer_css_page_size=False)
+                    return ready, body_pages(work / "body.pdf", anchors)
+
+                # The contents' page numbers: printed once to find where each entry falls, then again with them
+                # (the numbers take no extra lines, so the pages stay where they fell; checked, else once more).
+                state, numbers = body_pdf()
+                for _ in range(2):
+                    document, _ = combine(book_html, docs, site=f"/{book_html.name}/", pages=numbers)
+                    (work / "report.html").write_text(document, encoding="utf-8")
+                    state, again = body_pdf()
+                    if again == numbers:
+                        break
+                    numbers = again
+                else:
+                    raise SystemExit("the contents' page numbers do not settle")
             finally:
                 browser.close()
         if outside or errors:

@@ -32,7 +32,9 @@ def _toc_docs():
     import yaml
 
     toc = yaml.safe_load((ROOT / "_toc.yml").read_text(encoding="utf-8"))
-    return [toc["root"], *(c["file"] for part in toc["parts"] for c in part["chapters"])]
+    # the pages for the screen alone (tools/print_pdf.py's SCREEN_ONLY: the downloads) are not printed
+    return [d for d in (toc["root"], *(c["file"] for part in toc["parts"] for c in part["chapters"]))
+            if d not in ("downloads",)]
 
 
 @pytest.fixture(scope="module")
@@ -121,6 +123,18 @@ def test_the_outline_names_every_page_of_the_table_of_contents_in_order(pdf, htm
             numbers = [s.split(" ")[0] for s, _ in item["sections"]]
             assert numbers == [f"{m.group(1)}.{i}." for i in range(1, len(numbers) + 1)], item["title"]
             assert [p for _, p in item["sections"]] == sorted(p for _, p in item["sections"])
+
+
+def test_the_contents_give_each_chapters_page(pdf):
+    # the contents' page numbers are the footer's numbers of the pages the outline points at
+    contents = pdf["pages"][pdf["outline"][1]["page"]]["plain"]
+    for item in pdf["outline"][2:]:
+        number = pdf["pages"][item["page"]]["number"]
+        line = next((ln for ln in contents.splitlines() if _squash(item["title"])[:25] in _squash(ln)), None)
+        if line is None:  # the contents run over a page: look on the next
+            contents += pdf["pages"][pdf["outline"][1]["page"] + 1]["plain"]
+            line = next(ln for ln in contents.splitlines() if _squash(item["title"])[:25] in _squash(ln))
+        assert line.strip().endswith(str(number)), (item["title"], line, number)
 
 
 def test_each_chapter_starts_on_the_page_its_bookmark_points_at(pdf):
