@@ -1,4 +1,4 @@
-"""The layers of pmcalc, checked: imports run report -> models -> equations -> core, never upward.
+"""The layers of pmcalc, checked: imports run report -> models -> numerics -> equations -> core, never upward.
 
 Every module of the package is parsed (not imported) and each of its imports resolved to the
 module it names; a module may import from its own layer or a lower one only. Plotting and widget
@@ -17,7 +17,7 @@ import pytest
 import pmcalc
 
 ROOT = Path(pmcalc.__file__).parent
-LAYERS = {"core": 0, "equations": 1, "models": 2, "report": 3}
+LAYERS = {"core": 0, "equations": 1, "numerics": 2, "models": 3, "report": 4}
 PRESENTATION = ("matplotlib", "ipywidgets", "IPython")
 SELF_NAMES = {"self", "cls"}
 
@@ -28,9 +28,10 @@ def module_name(path: Path) -> str:
 
 
 def layer(name: str) -> int:
-    """The layer of a pmcalc module: pmcalc.core.* 0, pmcalc.equations.* 1, pmcalc.report.* 3, else 2."""
+    """The layer of a pmcalc module: pmcalc.core.* 0, pmcalc.equations.* 1, pmcalc.numerics.* 2 (generic methods
+    that know no motor), pmcalc.report.* 4, else 3."""
     parts = name.split(".")
-    if len(parts) > 1 and parts[1] in ("core", "equations", "report"):
+    if len(parts) > 1 and parts[1] in ("core", "equations", "numerics", "report"):
         return LAYERS[parts[1]]
     return LAYERS["models"]  # the package root and the flat model modules: the public API
 
@@ -59,7 +60,7 @@ def imports(name: str, path: Path):
 
 def test_the_layers_exist():
     assert {layer(n) for n in MODULES} == set(LAYERS.values())
-    for package in ("core", "equations", "report", "report.figures", "report.explorers"):
+    for package in ("core", "equations", "numerics", "report", "report.figures", "report.explorers"):
         assert (ROOT / package.replace(".", "/") / "__init__.py").is_file(), package
 
 

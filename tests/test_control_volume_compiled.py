@@ -1,6 +1,9 @@
 """The compiled path: the generated kernels are sympy's equations, the compiled right-hand side is the Python
-one, and the compiled Radau IIA is scipy's method."""
+one, the compiled solve is the scipy solve, and the scipy engine loads no compiled integrator. (The integrator
+itself, :mod:`pmcalc.numerics.radau`, is tested on stiff problems with known answers in tests/numerics.)"""
 
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -10,6 +13,7 @@ from scipy.integrate import Radau, solve_ivp
 from pmcalc import Q_
 from pmcalc.control_volume import MotorModel, compiled
 from pmcalc.control_volume.codegen import kernel_source
+from pmcalc.numerics.dense import Dense
 
 N, PS, PE = Q_(200, "rpm"), Q_(2600, "psi"), Q_(2000, "psi")
 MODELS = {"design": {}, "hot": {"temperature": Q_(300, "degC")}, "cycloidal, underlap": {
@@ -34,7 +38,7 @@ def test_the_compiled_rhs_and_jacobian_are_the_python_ones(name):
     for _ in range(300):
         th = rng.uniform(-1.0, 7.0)
         P = rng.uniform(1e3, 2.5e7, 2)
-        compiled.rhs_jac(th, P[0], P[1], p, tabs, f, J, True)
+        compiled.rhs_jac(th, P, (p, *tabs), f, J, True)
         assert f == pytest.approx(np.array(rhs(th, P)), rel=1e-12, abs=1e-300)
         assert J == pytest.approx(np.array(jac(th, P)), rel=1e-12, abs=1e-12 * np.abs(J).max())
 
@@ -54,13 +58,14 @@ def test_the_compiled_solve_is_the_scipy_solve(name):
 def test_the_compiled_radau_takes_scipys_steps():
     # The design's half-period from the same start: the same accepted steps as scipy's Radau (a port of the
     # method, not another one) until rounding differences (1e-10 after 40 steps: the 2 x 2 inverse against
-    # scipy's LU) move a step-size decision; the same number of steps within 5 %, the same end state.
+    # scipy's LU) move a step-size decision; the same number of steps within 5 %, the same end state. On the
+    # motor's own system, whose ports switch within a step: the textbook problems have no such events.
     m = MotorModel.from_data()
     op = m.operating_point_si(N.to("rad/s").m, PS.to("Pa").m, PE.to("Pa").m)
     p, tabs = m.compiled_si(op)
     rhs, jac = m.system_si(op)
     beta, y0, atol = m.period_si() / 2, np.array([PS.to("Pa").m, PE.to("Pa").m]), 1e-9 * op.dp
-    ok, n, ts, ys, _, _ = compiled.integrate(0.0, beta, y0, 1e-6, atol, p, tabs, 20000)
+    ok, n, ts, ys, _, _ = compiled.integrator()(0.0, beta, y0, 1e-6, atol, p, tabs, 20000)
     ref = solve_ivp(rhs, (0.0, beta), y0, method=Radau, jac=jac, rtol=1e-6, atol=atol)
     assert ok and abs(n - (len(ref.t) - 1)) <= 0.05 * len(ref.t)
     assert ts[:40] == pytest.approx(ref.t[:40], rel=1e-8, abs=1e-12)
@@ -72,8 +77,8 @@ def test_the_dense_output_interpolates_the_steps():
     op = m.operating_point_si(N.to("rad/s").m, PS.to("Pa").m, PE.to("Pa").m)
     p, tabs = m.compiled_si(op)
     beta, y0 = m.period_si() / 2, np.array([PS.to("Pa").m, PE.to("Pa").m])
-    ok, n, ts, ys, Qs, _ = compiled.integrate(0.0, beta, y0, 1e-8, 1e-9 * op.dp, p, tabs, 20000)
-    dense = compiled.Dense(ts[:n + 1], ys[:n + 1], Qs[:n])
+    ok, n, ts, ys, Qs, _ = compiled.integrator()(0.0, beta, y0, 1e-8, 1e-9 * op.dp, p, tabs, 20000)
+    dense = Dense(ts[:n + 1], ys[:n + 1], Qs[:n])
     assert dense(ts[:n + 1]) == pytest.approx(ys[:n + 1].T, rel=1e-12)  # each step's ends
     rhs, jac = m.system_si(op)
     th = np.linspace(0.0, beta, 37)
@@ -94,3 +99,14 @@ def test_the_fluid_integrals_compiled_and_in_numpy_agree():
 def test_bad_engine_is_refused():
     with pytest.raises(ValueError, match="engine = 'fast' is not one of"):
         MotorModel.from_data().simulate(N, PS, PE, engine="fast")
+
+
+def test_the_scipy_engine_loads_no_compiled_integrator():
+    # The scipy engine reads the compiled module's kernels (the ports' windows, the gaps, the fluid's integrals:
+    # one definition for both engines, so numba is imported), but never the integrator; the compiled engine does.
+    code = ("import sys\nfrom pmcalc import Q_\nfrom pmcalc.control_volume import MotorModel\n"
+            "MotorModel.from_data().simulate(Q_(200, 'rpm'), Q_(2600, 'psi'), Q_(2000, 'psi'), engine={!r})\n"
+            "print('pmcalc.numerics.radau' in sys.modules, 'pmcalc.numerics.dense' in sys.modules)")
+    for engine, loaded in (("scipy", "False False"), ("compiled", "True True")):
+        out = subprocess.run([sys.executable, "-c", code.format(engine)], capture_output=True, text=True, check=True)
+        assert out.stdout.strip() == loaded, (engine, out.stdout, out.stderr)

@@ -97,6 +97,15 @@ def render() -> str:
         "",
         *table(uncertainty),
         "",
+        "## Code ported or copied",
+        "",
+        "| file | from | licence |",
+        "| --- | --- | --- |",
+        "| `pmcalc/numerics/radau.py` | scipy's `scipy/integrate/_ivp/radau.py` (Radau IIA), ported to numba | "
+        "BSD-3-Clause (scipy's notice at the top of the file) |",
+        "| `_vendor/mathjax/` (the book's build, not the package) | MathJax 3, copied by `tools/vendor_mathjax.py` | "
+        "Apache-2.0 |",
+        "",
     ]
     return "\n".join(lines)
 

@@ -1,14 +1,17 @@
-"""The compiled periodic solve: the right-hand side of eq. (24), its Jacobian and the Radau IIA integrator
-in numba, on SI floats.
+"""The motor's compiled kernels, on SI floats: the right-hand side of eq. (24) and its Jacobian in numba, and the
+chamber fluid's integrals; :func:`integrate` hands the right-hand side to the generic Radau IIA of
+:mod:`pmcalc.numerics.radau`.
 
-The same model as :meth:`MotorModel.system_si` (a test holds the two to 1e-12 at random states) and the
-same method as scipy's ``Radau`` (order 5, three-stage collocation, its Newton iteration, error estimate,
-step-size rule and dense output, ported line for line for two states; a test holds the two solutions
-together to the tolerance). Python's per-call overhead, which takes most of a scipy solve of a system
-this small, is gone. The equations themselves are printed from sympy into ``kernels.py``
-(:mod:`.codegen`); this module holds the algorithms: the cam's fold, the port windows, the gap tables'
-Hermite interpolation, the assembly, and the integrator. numba caches the machine code on disk, so only
-the first run on a machine compiles (some seconds).
+The same model as :meth:`MotorModel.system_si` (a test holds the two to 1e-12 at random states). The equations
+themselves are printed from sympy into ``kernels.py`` (:mod:`.codegen`); this module holds the algorithms the
+equations need: the cam's fold, the port windows, the gap tables' Hermite interpolation, the Bingham gap's Newton
+iteration, the assembly (:func:`rhs_jac`, in the form the integrator calls) and the Gauss-Legendre quadrature of
+the fluid's integrals. :func:`integrate` is scipy's Radau IIA (Hairer & Wanner 1996, sec. IV.8) compiled into one
+function with :func:`rhs_jac` (the generic integrator inlined, the right-hand side called directly): Python's
+per-call overhead, which takes most of a scipy solve of a system this small, is gone. numba caches the machine
+code on disk beside this module, so only the first run on a machine compiles (some seconds). The cache of
+:func:`integrate` follows this file: after a change to ``pmcalc/numerics/radau.py`` alone, delete
+``__pycache__/compiled.integrate-*`` (numba does not see it).
 
 The parameters travel in one float array whose layout is defined once, by :data:`LAYOUT`.
 """
@@ -166,8 +169,13 @@ def _beta(p, P):
 
 
 @njit(cache=True)
-def rhs_jac(th, PA, PB, p, tabs, f, J, want_jac):
-    """dP/dtheta of chambers A and B into ``f``, and their Jacobian into ``J`` when ``want_jac``."""
+def rhs_jac(th, P, args, f, J, want_jac):
+    """dP/dtheta of chambers A and B at their pressures ``P`` into ``f``, and their Jacobian into ``J`` when
+    ``want_jac``, in the form :func:`pmcalc.numerics.radau.radau_iia` calls: ``args`` = (p, *tabs), the parameters
+    (:func:`pack`) and the ln Re tables and slopes of the gap across the piston, the gland and the second gap
+    across (:meth:`.model.ChamberMotor.compiled_si`)."""
+    PA, PB = P[0], P[1]
+    p, lr_p, sl_p, lr_g, sl_g, lr_b, sl_b = args
     z, v = _kinematics(int(p[0]), p[1], p[2], th)
     A, S, V0, omega, P_s, P_e, kk, p_cr = p[3], p[1], p[4], p[17], p[15], p[16], p[13], p[14]
     phi = th % p[5]
@@ -175,12 +183,12 @@ def rhs_jac(th, PA, PB, p, tabs, f, J, want_jac):
     ret = p[6] * opening(phi, p[10], p[11], p[12], p[5])
     V_A, V_B, dV = V0 + A * z, V0 + A * (S - z), A * v
     ka, kr = kk * rise, kk * ret
-    q_ab, g_ab = gap(p, 26, tabs[0], tabs[1], PA - PB)
-    q_b, g_b = gap(p, 42, tabs[4], tabs[5], PA - PB)  # a second gap across (the rotary module's hub)
+    q_ab, g_ab = gap(p, 26, lr_p, sl_p, PA - PB)
+    q_b, g_b = gap(p, 42, lr_b, sl_b, PA - PB)  # a second gap across (the rotary module's hub)
     q_ab += q_b + p[18] * v
     g_ab += g_b
-    q_gA, g_gA = gap(p, 34, tabs[2], tabs[3], PA - P_e)
-    q_gB, g_gB = gap(p, 34, tabs[2], tabs[3], PB - P_e)
+    q_gA, g_gA = gap(p, 34, lr_g, sl_g, PA - P_e)
+    q_gB, g_gB = gap(p, 34, lr_g, sl_g, PB - P_e)
     Q_A = k.orifice(ka, P_s - PA, p_cr) + k.orifice(kr, P_e - PA, p_cr) - q_ab - q_gA
     Q_B = k.orifice(kr, P_s - PB, p_cr) + k.orifice(ka, P_e - PB, p_cr) + q_ab - q_gB
     b_A, db_A = _beta(p, PA)
@@ -196,264 +204,25 @@ def rhs_jac(th, PA, PB, p, tabs, f, J, want_jac):
         J[1, 1] = db_B / V_B * (Q_B / omega + dV) + b_B / V_B * dQB / omega
 
 
-# --- Radau IIA (scipy's, for two states) ------------------------------------------------------------------------
-
-S6 = 6**0.5
-C = np.array([(4 - S6) / 10, (4 + S6) / 10, 1.0])
-E = np.array([-13 - 7 * S6, -13 + 7 * S6, -1.0]) / 3
-MU_REAL = 3 + 3 ** (2 / 3) - 3 ** (1 / 3)
-MU_COMPLEX = (3 + 0.5 * (3 ** (1 / 3) - 3 ** (2 / 3))) - 0.5j * (3 ** (5 / 6) + 3 ** (7 / 6))
-T = np.array([[0.09443876248897524, -0.14125529502095421, 0.03002919410514742],
-              [0.25021312296533332, 0.20412935229379994, -0.38294211275726192],
-              [1, 1, 0]])
-TI = np.array([[4.17871859155190428, 0.32768282076106237, 0.52337644549944951],
-               [-4.17871859155190428, -0.32768282076106237, 0.47662355450055044],
-               [0.50287263494578682, -2.57192694985560522, 0.59603920482822492]])
-P_DENSE = np.array([[13 / 3 + 7 * S6 / 3, -23 / 3 - 22 * S6 / 3, 10 / 3 + 5 * S6],
-                    [13 / 3 - 7 * S6 / 3, -23 / 3 + 22 * S6 / 3, 10 / 3 - 5 * S6],
-                    [1 / 3, -8 / 3, 10 / 3]])
-NEWTON_MAXITER = 6
-MIN_FACTOR, MAX_FACTOR = 0.2, 10.0
-EPS = np.finfo(float).eps
-
-
-@njit(cache=True)
-def _norm2(a, b):
-    return math.sqrt(0.5 * (a * a + b * b))
-
-
-@njit(cache=True)
-def _inverse(a, b, c, d):
-    det = a * d - b * c
-    return d / det, -b / det, -c / det, a / det
-
-
-@njit(cache=True)
-def _predict(h_abs, h_abs_old, err, err_old):
-    if err_old < 0 or h_abs_old < 0 or err == 0:
-        multiplier = 1.0
-    else:
-        multiplier = h_abs / h_abs_old * (err_old / err) ** 0.25
-    if err == 0:
-        return np.inf
-    return min(1.0, multiplier) * err ** -0.25
-
+# --- the integrator -------------------------------------------------------------------------------------------
 
 @njit(cache=True)
 def integrate(t0, t1, y0, rtol, atol, p, tabs, max_steps):
-    """Radau IIA from t0 to t1 (angles, rad) from y0 (Pa): returns (ok, number of steps, step starts ts (n+1),
-    states ys at them (n+1, 2), dense-output coefficients Q (n, 2, 3), right-hand-side evaluations)."""
-    ts = np.empty(max_steps + 1)
-    ys = np.empty((max_steps + 1, 2))
-    Qs = np.empty((max_steps, 2, 3))
-    f = np.empty(2)
-    J = np.empty((2, 2))
-    fz = np.empty((3, 2))
-    nfev = 0
-    t, y_a, y_b = t0, y0[0], y0[1]
-    rhs_jac(t, y_a, y_b, p, tabs, f, J, True)
-    nfev += 1
-    f_a, f_b = f[0], f[1]
-    J00, J01, J10, J11 = J[0, 0], J[0, 1], J[1, 0], J[1, 1]
-    # the first step (scipy's select_initial_step, error order 3)
-    s_a, s_b = atol + abs(y_a) * rtol, atol + abs(y_b) * rtol
-    d0, d1 = _norm2(y_a / s_a, y_b / s_b), _norm2(f_a / s_a, f_b / s_b)
-    h0 = 1e-6 if (d0 < 1e-5 or d1 < 1e-5) else 0.01 * d0 / d1
-    length = abs(t1 - t0)
-    h0 = min(h0, length)
-    rhs_jac(t + h0, y_a + h0 * f_a, y_b + h0 * f_b, p, tabs, f, J, False)
-    nfev += 1
-    d2 = _norm2((f[0] - f_a) / s_a, (f[1] - f_b) / s_b) / h0
-    if d1 <= 1e-15 and d2 <= 1e-15:
-        h1 = max(1e-6, h0 * 1e-3)
-    else:
-        h1 = (0.01 / max(d1, d2)) ** 0.25
-    H = min(100 * h0, h1, length)  # scipy's self.h_abs, self.h_abs_old, self.error_norm_old
-    H_old, E_old = -1.0, -1.0
-    newton_tol = max(10 * EPS / rtol, min(0.03, rtol**0.5))
-    current_jac = True
-    have_lu = False
-    R00 = R01 = R10 = R11 = 0.0
-    C00 = C01 = C10 = C11 = 0j
-    have_sol = False
-    Q_prev = np.zeros((2, 3))
-    t_prev, h_prev, ya_prev, yb_prev = 0.0, 1.0, 0.0, 0.0
-    n = 0
-    ts[0], ys[0, 0], ys[0, 1] = t, y_a, y_b
-    Z = np.zeros((3, 2))
-    Z0 = np.zeros((3, 2))
-    while t < t1:
-        if n >= max_steps:
-            return False, n, ts, ys, Qs, nfev
-        min_step = 10 * abs(np.nextafter(t, np.inf) - t)
-        h_abs, h_abs_old, err_old = H, H_old, E_old
-        if h_abs < min_step:
-            h_abs, h_abs_old, err_old = min_step, -1.0, -1.0
-        rejected = False
-        accepted = False
-        n_iter, rate = 0, 0.0
-        err = 0.0
-        ya_new = yb_new = 0.0
-        h = h_abs
-        safety = 0.9
-        while not accepted:
-            if h_abs < min_step:
-                return False, n, ts, ys, Qs, nfev
-            h = h_abs
-            t_new = t + h
-            if t_new > t1:
-                t_new = t1
-            h = t_new - t
-            h_abs = abs(h)
-            # the starting guess: the last step's collocation polynomial, extrapolated
-            for i in range(3):
-                if have_sol:
-                    x = (t + h * C[i] - t_prev) / h_prev
-                    Z0[i, 0] = ya_prev + Q_prev[0, 0] * x + Q_prev[0, 1] * x * x + Q_prev[0, 2] * x**3 - y_a
-                    Z0[i, 1] = yb_prev + Q_prev[1, 0] * x + Q_prev[1, 1] * x * x + Q_prev[1, 2] * x**3 - y_b
-                else:
-                    Z0[i, 0] = 0.0
-                    Z0[i, 1] = 0.0
-            sc_a, sc_b = atol + abs(y_a) * rtol, atol + abs(y_b) * rtol
-            converged = False
-            while not converged:
-                if not have_lu:
-                    mr = MU_REAL / h
-                    R00, R01, R10, R11 = _inverse(mr - J00, -J01, -J10, mr - J11)
-                    mc = MU_COMPLEX / h
-                    C00, C01, C10, C11 = _inverse(mc - J00, -J01 + 0j, -J10 + 0j, mc - J11)
-                    have_lu = True
-                # the collocation system (scipy's solve_collocation_system), from the guess Z0
-                Z[:, :] = Z0
-                W = np.empty((3, 2))
-                for r in range(3):
-                    W[r, 0] = TI[r, 0] * Z[0, 0] + TI[r, 1] * Z[1, 0] + TI[r, 2] * Z[2, 0]
-                    W[r, 1] = TI[r, 0] * Z[0, 1] + TI[r, 1] * Z[1, 1] + TI[r, 2] * Z[2, 1]
-                M_real, M_complex = MU_REAL / h, MU_COMPLEX / h
-                norm_old = -1.0
-                rate = -1.0
-                converged = False
-                k_it = 0
-                for k_it in range(NEWTON_MAXITER):
-                    finite = True
-                    for i in range(3):
-                        rhs_jac(t + h * C[i], y_a + Z[i, 0], y_b + Z[i, 1], p, tabs, f, J, False)
-                        nfev += 1
-                        fz[i, 0], fz[i, 1] = f[0], f[1]
-                        if not (math.isfinite(f[0]) and math.isfinite(f[1])):
-                            finite = False
-                    if not finite:
-                        break
-                    fr0 = TI[0, 0] * fz[0, 0] + TI[0, 1] * fz[1, 0] + TI[0, 2] * fz[2, 0] - M_real * W[0, 0]
-                    fr1 = TI[0, 0] * fz[0, 1] + TI[0, 1] * fz[1, 1] + TI[0, 2] * fz[2, 1] - M_real * W[0, 1]
-                    wc0, wc1 = W[1, 0] + 1j * W[2, 0], W[1, 1] + 1j * W[2, 1]
-                    fc0 = ((TI[1, 0] + 1j * TI[2, 0]) * fz[0, 0] + (TI[1, 1] + 1j * TI[2, 1]) * fz[1, 0]
-                           + (TI[1, 2] + 1j * TI[2, 2]) * fz[2, 0] - M_complex * wc0)
-                    fc1 = ((TI[1, 0] + 1j * TI[2, 0]) * fz[0, 1] + (TI[1, 1] + 1j * TI[2, 1]) * fz[1, 1]
-                           + (TI[1, 2] + 1j * TI[2, 2]) * fz[2, 1] - M_complex * wc1)
-                    dr0, dr1 = R00 * fr0 + R01 * fr1, R10 * fr0 + R11 * fr1
-                    dc0, dc1 = C00 * fc0 + C01 * fc1, C10 * fc0 + C11 * fc1
-                    dW = ((dr0 / sc_a) ** 2 + (dr1 / sc_b) ** 2 + (dc0.real / sc_a) ** 2 + (dc1.real / sc_b) ** 2
-                          + (dc0.imag / sc_a) ** 2 + (dc1.imag / sc_b) ** 2)
-                    dW_norm = math.sqrt(dW / 6)
-                    if norm_old >= 0:
-                        rate = dW_norm / norm_old
-                    if rate >= 0 and (rate >= 1 or rate ** (NEWTON_MAXITER - k_it) / (1 - rate) * dW_norm
-                                      > newton_tol):
-                        break
-                    W[0, 0] += dr0
-                    W[0, 1] += dr1
-                    W[1, 0] += dc0.real
-                    W[1, 1] += dc1.real
-                    W[2, 0] += dc0.imag
-                    W[2, 1] += dc1.imag
-                    for r in range(3):
-                        Z[r, 0] = T[r, 0] * W[0, 0] + T[r, 1] * W[1, 0] + T[r, 2] * W[2, 0]
-                        Z[r, 1] = T[r, 0] * W[0, 1] + T[r, 1] * W[1, 1] + T[r, 2] * W[2, 1]
-                    if dW_norm == 0 or (rate >= 0 and rate / (1 - rate) * dW_norm < newton_tol):
-                        converged = True
-                        break
-                    norm_old = dW_norm
-                n_iter = k_it + 1
-                if not converged:
-                    if current_jac:
-                        break
-                    rhs_jac(t, y_a, y_b, p, tabs, f, J, True)
-                    nfev += 1
-                    J00, J01, J10, J11 = J[0, 0], J[0, 1], J[1, 0], J[1, 1]
-                    current_jac = True
-                    have_lu = False
-            if not converged:
-                h_abs *= 0.5
-                have_lu = False
-                continue
-            ya_new, yb_new = y_a + Z[2, 0], y_b + Z[2, 1]
-            ze0 = (Z[0, 0] * E[0] + Z[1, 0] * E[1] + Z[2, 0] * E[2]) / h
-            ze1 = (Z[0, 1] * E[0] + Z[1, 1] * E[1] + Z[2, 1] * E[2]) / h
-            e0, e1 = f_a + ze0, f_b + ze1
-            er0, er1 = R00 * e0 + R01 * e1, R10 * e0 + R11 * e1
-            sc_a = atol + max(abs(y_a), abs(ya_new)) * rtol
-            sc_b = atol + max(abs(y_b), abs(yb_new)) * rtol
-            err = _norm2(er0 / sc_a, er1 / sc_b)
-            safety = 0.9 * (2 * NEWTON_MAXITER + 1) / (2 * NEWTON_MAXITER + n_iter)
-            if rejected and err > 1:
-                rhs_jac(t, y_a + er0, y_b + er1, p, tabs, f, J, False)
-                nfev += 1
-                e0, e1 = f[0] + ze0, f[1] + ze1
-                er0, er1 = R00 * e0 + R01 * e1, R10 * e0 + R11 * e1
-                err = _norm2(er0 / sc_a, er1 / sc_b)
-            if err > 1:
-                factor = _predict(h_abs, h_abs_old, err, err_old)
-                h_abs *= max(MIN_FACTOR, safety * factor)
-                have_lu = False
-                rejected = True
-            else:
-                accepted = True
-        recompute_jac = n_iter > 2 and rate > 1e-3
-        factor = _predict(h_abs, h_abs_old, err, err_old)
-        factor = min(MAX_FACTOR, safety * factor)
-        if not recompute_jac and factor < 1.2:
-            factor = 1.0
-        else:
-            have_lu = False
-        rhs_jac(t_new, ya_new, yb_new, p, tabs, f, J, recompute_jac)
-        nfev += 1
-        f_a, f_b = f[0], f[1]
-        if recompute_jac:
-            J00, J01, J10, J11 = J[0, 0], J[0, 1], J[1, 0], J[1, 1]
-            current_jac = True
-        else:
-            current_jac = False
-        H_old, E_old = H, err
-        # dense output of the accepted step: y(t_old + x h) = y_old + Q [x, x^2, x^3]
-        for r in range(3):
-            Qs[n, 0, r] = Z[0, 0] * P_DENSE[0, r] + Z[1, 0] * P_DENSE[1, r] + Z[2, 0] * P_DENSE[2, r]
-            Qs[n, 1, r] = Z[0, 1] * P_DENSE[0, r] + Z[1, 1] * P_DENSE[1, r] + Z[2, 1] * P_DENSE[2, r]
-        Q_prev[:, :] = Qs[n]
-        t_prev, h_prev, ya_prev, yb_prev = t, t_new - t, y_a, y_b
-        have_sol = True
-        H = h_abs * factor
-        t, y_a, y_b = t_new, ya_new, yb_new
-        n += 1
-        ts[n], ys[n, 0], ys[n, 1] = t, y_a, y_b
-    return True, n, ts, ys, Qs, nfev
+    """The chamber pressures from y0 (Pa) at angle t0 to t1 (rad) by Radau IIA, the gap tables ``tabs`` as
+    :meth:`.model.ChamberMotor.compiled_si` returns them: :func:`pmcalc.numerics.radau.radau_iia`'s (ok, steps,
+    ts, ys, Qs, nfev). Reach it through :func:`integrator`, which imports the integrator for its first compile."""
+    args = (p, tabs[0], tabs[1], tabs[2], tabs[3], tabs[4], tabs[5])
+    return radau.radau_iia(rhs_jac, t0, t1, y0, rtol, atol, args, max_steps)
 
 
-class Dense:
-    """The dense output of :func:`integrate` over [ts[0], ts[-1]] (vectorised): ``sol(th)`` -> (2, ...)."""
+def integrator():
+    """:func:`integrate`, with :mod:`pmcalc.numerics.radau` imported for it. The import waits for the compiled
+    engine's first solve: the scipy engine reads this module's kernels (the ports, the gaps, the fluid) and
+    never loads the integrator."""
+    global radau
+    from ..numerics import radau
 
-    def __init__(self, ts, ys, Qs):
-        self.ts, self.ys, self.Qs = ts, ys, Qs
-
-    def __call__(self, th):
-        th = np.asarray(th, dtype=float)
-        flat = th.ravel()
-        i = np.clip(np.searchsorted(self.ts, flat, side="right") - 1, 0, len(self.Qs) - 1)
-        h = self.ts[i + 1] - self.ts[i]
-        x = (flat - self.ts[i]) / h
-        Q = self.Qs[i]
-        out = self.ys[i].T + Q[:, :, 0].T * x + Q[:, :, 1].T * x**2 + Q[:, :, 2].T * x**3
-        return out.reshape((2,) + th.shape)
+    return integrate
 
 
 _GX, _GW = np.polynomial.legendre.leggauss(24)

@@ -121,12 +121,16 @@ def scipy_integrator(rhs, jac, rtol: float, atol: float):
 
 
 def compiled_integrator(p, tabs, rtol: float, atol: float, max_steps: int = 20000):
-    """The integrate step of :func:`periodic` through the compiled Radau IIA (:mod:`.compiled`)."""
+    """The integrate step of :func:`periodic` through the compiled Radau IIA (:func:`.compiled.integrate`, the
+    motor's right-hand side in :func:`pmcalc.numerics.radau.radau_iia`)."""
+    from ..numerics.dense import Dense
     from . import compiled
 
+    radau = compiled.integrator()
+
     def integrate(t0, t1, y, dense):
-        ok, n, ts, ys, Qs, _ = compiled.integrate(t0, t1, y, rtol, atol, p, tabs, max_steps)
-        half = compiled.Dense(ts[:n + 1].copy(), ys[:n + 1].copy(), Qs[:n].copy()) if dense and ok else None
+        ok, n, ts, ys, Qs, _ = radau(t0, t1, y, rtol, atol, p, tabs, max_steps)
+        half = Dense(ts[:n + 1].copy(), ys[:n + 1].copy(), Qs[:n].copy()) if dense and ok else None
         message = "" if ok else (f"the step size fell below its limit or {max_steps} steps did not reach the "
                                  "half-period")
         return ok, ys[n].copy(), half, message
