@@ -16,7 +16,7 @@ __version__ = "0.1.0"
 
 #: The submodules ``pmcalc.<name>`` gives on first use: the models (the public API) and the report's layer.
 SUBMODULES = ("axial_module", "cam_design", "comparison", "control_volume", "core", "design", "drillstring",
-              "dynamics", "equations", "fluid", "forces", "housing", "kinematics", "pdm", "pdm_capability",
+              "dynamics", "equations", "fluid", "forces", "housing", "kinematics", "numerics", "pdm", "pdm_capability",
               "rating", "report", "requirements", "rotary", "sensitivity", "spec_sheet", "strength", "swashplate",
               "uncertainty", "verdicts")
 
