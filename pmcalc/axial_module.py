@@ -34,8 +34,9 @@ N m) without unit handling or validation: ``AxialModule.piston_area_si``,
 from __future__ import annotations
 
 import math
+import numbers
 from dataclasses import dataclass, replace
-from functools import cache
+from functools import cache, cached_property
 
 import numpy as np
 import pint
@@ -116,12 +117,49 @@ class AxialModule:
     friction: float
 
     def __post_init__(self):
-        # Validate once, keep SI floats for the inner loops.
-        object.__setattr__(self, "piston_area_si", float(arg(self.piston_area, "piston_area", "A_p")))
-        object.__setattr__(self, "piston_mass_si", float(arg(self.piston_mass, "piston_mass", "m_p")))
-        object.__setattr__(self, "friction", float(friction_coefficient(self.friction)))
-        object.__setattr__(self, "displacement_si", float(relation(displacement_relation, "D_p")(
-            m=self.cam.harmonics, A_p=self.piston_area_si, S=self.cam.stroke_si)))
+        # Validate once; the SI values are cached properties for the inner loops.
+        self.piston_area_si, self.piston_mass_si  # noqa: B018 - validated (and cached) here
+        if isinstance(self.friction, bool) or not isinstance(self.friction, numbers.Real):
+            raise TypeError(f"friction = {self.friction!r} is not a plain number: AxialModule takes mu as a float "
+                            "(from_geometry and from_data take a dimensionless quantity)")
+        friction_coefficient(self.friction)
+
+    @cached_property
+    def piston_area_si(self) -> float:
+        """A_p (m**2), each land."""
+        return float(arg(self.piston_area, "piston_area", "A_p"))
+
+    @cached_property
+    def piston_mass_si(self) -> float:
+        """m_p (kg), with the ball transfer."""
+        return float(arg(self.piston_mass, "piston_mass", "m_p"))
+
+    @cached_property
+    def displacement_si(self) -> float:
+        """D = 2 m A_p S (m**3/rev)."""
+        return float(relation(displacement_relation, "D_p")(m=self.cam.harmonics, A_p=self.piston_area_si,
+                                                              S=self.cam.stroke_si))
+
+    # -- a chamber drive (pmcalc.control_volume.drive.ChamberDrive): the piston pushes the cam directly ---------
+    @property
+    def swept_area_si(self) -> float:
+        """The chamber volume per metre of the cam follower's travel: the land's area A_p (m**2)."""
+        return self.piston_area_si
+
+    @property
+    def moving_mass_si(self) -> float:
+        """The mass the cam accelerates: the piston's with its ball transfer (kg)."""
+        return self.piston_mass_si
+
+    #: One valve port feeds each chamber.
+    port_count = 1
+
+    def cam_force_si(self, th, P_A, P_B, omega):
+        """(F_A on the cam, F_A without the losses before the cam) at angles th (rad), chamber pressures P_A, P_B
+        (Pa), omega (rad/s): eq. (11), A_p (P_A - P_B) - m_p zddot, both (the piston pushes the cam directly)."""
+        zdd = self.cam.acceleration_si(th) * omega**2
+        force = forces.piston_reaction_si(self.piston_area_si, P_A, P_B, self.moving_mass_si, zdd)
+        return force, force
 
     @classmethod
     def from_geometry(cls, cam: CamLaw, liner_bore, rotor_diameter, piston_mass, friction):
@@ -129,7 +167,7 @@ class AxialModule:
         bore = arg(liner_bore, "liner_bore", "d_l")
         rotor = arg(rotor_diameter, "rotor_diameter", "d_r", high=float(bore))
         area = result(relation(annulus_area, "A_p")(d_l=bore, d_r=rotor), "A_p")
-        return cls(cam, area, piston_mass, friction)
+        return cls(cam, area, piston_mass, float(friction_coefficient(friction)))
 
     @classmethod
     def from_data(cls, **overrides) -> AxialModule:
@@ -264,7 +302,7 @@ class Motor:
     def __post_init__(self):
         if isinstance(self.modules, bool) or not isinstance(self.modules, int | np.integer):
             raise ValueError(f"modules = {self.modules!r} is outside the valid range: a positive integer")
-        object.__setattr__(self, "modules", count(self.modules, "modules"))
+        count(self.modules, "modules")
 
     @property
     def phases_si(self):

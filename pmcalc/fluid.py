@@ -499,7 +499,6 @@ about 104 lbf/100ft^2; a yield stress is not negative)
             if isinstance(value, bool) or not isinstance(value, numbers.Real):
                 raise TypeError(f"{f.name} = {value!r} is not a real number: DrillingMud takes SI floats "
                                 f"(kg/m3, Pa s, Pa, K); mud() builds one from data/fluids.toml")
-            object.__setattr__(self, f.name, float(value))
         rho_w = _reference_water().density
         _require("density", self.density, rho_w, _RHO_MUD_MAX, "kg/m3",
                  f"heavier than water at 20 degC and 1 atm, {rho_w:.2f} kg/m3, and at most about 19.2 lb/gal")

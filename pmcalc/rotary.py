@@ -28,6 +28,7 @@ rotor speed is given.
 from __future__ import annotations
 
 import math
+import numbers
 from dataclasses import dataclass, fields, replace
 from functools import cache, cached_property
 
@@ -37,9 +38,9 @@ import sympy as sp
 
 from . import requirements as req
 from .axial_module import AT_REST, AxialModule, Motor, grid_si
-from .control_volume.gaps import Gap
-from .control_volume.model import SHARED_SI_KEYS, ChamberMotor, ChamberSI, shared_si
-from .control_volume.stiffness import liner_stiffness_si
+from .control_volume import design as axial_cv_design
+from .control_volume.model import power_fluid
+from .control_volume.rotary import OWN_KEYS, SHARED_KEYS, RotaryChambers, RotarySI, cv_design, plain
 from .core.data import Parameter, load_parameters, with_overrides
 from .core.quantities import angle, arg, count, number, result, speed
 from .core.quantities import friction as friction_coefficient
@@ -130,16 +131,35 @@ class RotaryModule:
     law: str = "harmonic"
 
     def __post_init__(self):
-        set_ = object.__setattr__
-        set_(self, "harmonics", count(self.harmonics, "harmonics", ", the harmonics of the harmonic drive"))
-        set_(self, "blades", count(self.blades, "blades", ", the blades of the rotary piston"))
+        # Validated once, in this order; the SI core is cached (parameters_si, stroke_limit_si, ring_mass_si).
+        count(self.harmonics, "harmonics", ", the harmonics of the harmonic drive")
+        count(self.blades, "blades", ", the blades of the rotary piston")
         if self.law not in LAWS:
             raise ValueError(f"law = {self.law!r} is not a cam law; valid: {', '.join(LAWS)}")
+        for name in ("friction", "screw_friction"):
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, numbers.Real):
+                raise TypeError(f"{name} = {value!r} is not a plain number: RotaryModule takes mu as a float "
+                                "(from_data and configured take a dimensionless quantity)")
+        self.parameters_si, self.ring_mass_si  # noqa: B018 - validated (and cached) here
+
+    @cached_property
+    def stroke_limit_si(self) -> float:
+        """alpha_max (rad): the stroke the blades and vanes leave at the inner radius (<= 0: they do not fit)."""
         r_2 = float(arg(self.outer_radius, "outer_radius", "r_2"))
         r_1 = float(arg(self.inner_radius, "inner_radius", "r_1", high=r_2))
         t_b = float(arg(self.blade_thickness, "blade_thickness", "t_b"))
         t_v = float(arg(self.vane_thickness, "vane_thickness", "t_v"))
-        limit = float(_lambdified(eq.stroke_limit, "n_b", "t_b", "t_v", "r_1")(self.blades, t_b, t_v, r_1))
+        return float(_lambdified(eq.stroke_limit, "n_b", "t_b", "t_v", "r_1")(self.blades, t_b, t_v, r_1))
+
+    @cached_property
+    def parameters_si(self) -> dict[str, float]:
+        """The SI core: the module's parameters by symbol key (m, rad), validated."""
+        r_2 = float(arg(self.outer_radius, "outer_radius", "r_2"))
+        r_1 = float(arg(self.inner_radius, "inner_radius", "r_1", high=r_2))
+        t_b = float(arg(self.blade_thickness, "blade_thickness", "t_b"))
+        t_v = float(arg(self.vane_thickness, "vane_thickness", "t_v"))
+        limit = self.stroke_limit_si
         if limit <= 0:
             raise ValueError(
                 f"blades = {self.blades} do not fit: {self.blades} blades and vanes of "
@@ -160,16 +180,16 @@ class RotaryModule:
         except ValueError as exc:
             raise ValueError(f"{exc}: at 90 deg - atan(screw_friction) and past it the screw is self-locking, it "
                              "cannot drive the ring") from None
-        set_(self, "friction", float(friction_coefficient(self.friction)))
-        set_(self, "screw_friction", mu_ps)
-        si = dict(r_1=r_1, r_2=r_2, t_b=t_b, t_v=t_v, alpha=alpha, lambda_ps=lam, mu_ps=mu_ps,
-                  L_b=float(arg(self.blade_length, "blade_length", "L_b")),
-                  r_ps=float(arg(self.screw_radius, "screw_radius", "r_ps")),
-                  r=float(arg(self.cam_radius, "cam_radius", "r")),
-                  n=self.harmonics, n_b=self.blades)
-        set_(self, "parameters_si", si)  # the SI core: parameters by symbol key
-        set_(self, "stroke_limit_si", limit)
-        set_(self, "ring_mass_si", float(arg(self.ring_mass, "ring_mass", "m_p")))
+        friction_coefficient(self.friction)
+        return dict(r_1=r_1, r_2=r_2, t_b=t_b, t_v=t_v, alpha=alpha, lambda_ps=lam, mu_ps=mu_ps,
+                    L_b=float(arg(self.blade_length, "blade_length", "L_b")),
+                    r_ps=float(arg(self.screw_radius, "screw_radius", "r_ps")),
+                    r=float(arg(self.cam_radius, "cam_radius", "r")),
+                    n=self.harmonics, n_b=self.blades)
+
+    @cached_property
+    def ring_mass_si(self) -> float:
+        return float(arg(self.ring_mass, "ring_mass", "m_p"))
 
     # -- construction ------------------------------------------------------------------------------
     @classmethod
@@ -192,6 +212,9 @@ class RotaryModule:
         """A module whose stroke is the packing limit (unless given) and whose lead angle (unless given)
         makes the ring stroke S = 2 r tan(phi_max) / n: more harmonics, a smaller amplitude, the same
         maximum pressure angle (:func:`pmcalc.equations.rotary.amplitude_for_pressure_angle`)."""
+        for name in ("friction", "screw_friction"):
+            if name in fields_:
+                fields_[name] = float(friction_coefficient(fields_[name], name))
         probe = cls(stroke=Q_(1e-6, "rad"), lead_angle=Q_(1.0, "deg"), **fields_)
         alpha = probe.stroke_limit_si if stroke is None else float(arg(stroke, "stroke", "alpha"))
         if lead_angle is None:
@@ -451,43 +474,19 @@ def requirement_check(torques: dict, rocks, depth_of_cut) -> list[CheckRow]:
             for name, t in torques.items()]
 
 
-# -- the rotary module's control volume (issue 18) --------------------------------------------------------------------
+# -- the rotary module's control volume (issue 18; its physics in pmcalc.control_volume.rotary) ----------------------
 
-@cache
-def cv_design() -> dict[str, Parameter]:
-    """What the block diagram leaves out, ``data/rotary_control_volume.toml`` (cached)."""
-    return load_parameters("rotary_control_volume.toml")
-
-
-#: The design values the rotary control volume takes from the axial motor's file (the same valves, orifice, water
-#: and nuclei), so that both motors are solved on the same physics.
-SHARED_KEYS = ("port_ramp", "valve_advance", "valve_overlap", "discharge_coefficient", "orifice_transition",
-               "temperature", "free_gas", "gas_exponent", "liner_modulus", "liner_poisson")
-_OWN_KEYS = ("end_clearance", "port_drop", "design_speed", "port_land", "port_passage_length", "blade_clearance",
-             "hub_clearance", "face_land", "hub_bore_radius", "screw_sleeve_length", "steel_density",
-             "thrust_bearing_friction", "thrust_bearing_radius", "spline_friction", "spline_radius")
-_OPTIONS = ("compression", "gap_law", "fluid", "port_area")
-
-
-def _plain(value) -> float:
-    """A dimensionless design value as a float (a data file's quantity or a keyword's number)."""
-    return float(np.asarray(value.to("dimensionless").m if isinstance(value, pint.Quantity) else value))
+#: The rotary module's values a rotary motor takes (``data/rotary_module.toml``): the fields of
+#: :class:`RotaryModule` but the stroke and the lead angle, which the motor derives unless given.
+MODULE_FIELDS = ("harmonics", "blades", "friction", "screw_friction", "inner_radius", "outer_radius", "blade_length",
+                 "blade_thickness", "vane_thickness", "screw_radius", "cam_radius", "ring_mass", "law")
+#: The dimensionless design values, kept as floats.
+_PLAIN = ("friction", "screw_friction", "pressure_angle_tangent", "thrust_bearing_friction", "spline_friction",
+          "discharge_coefficient", "free_gas", "gas_exponent", "liner_poisson")
 
 
 @dataclass(frozen=True)
-class RotarySI(ChamberSI):
-    """The rotary control volume's design values as SI floats: the fields :class:`ChamberMotor` reads
-    (:class:`pmcalc.control_volume.model.ChamberSI`) and the rotary module's own."""
-
-    A_vol: float  # the chambers' volume per metre of the ring's travel, n_b A_b r_b / (r_ps tan lambda)
-    I_rp: float  # the rotary piston's moment of inertia (kg m**2)
-    eta_screw: float
-    eta_thrust: float
-    eta_spline: float
-
-
-@dataclass(frozen=True)
-class RotaryMotorModel(ChamberMotor):
+class RotaryMotorModel(RotaryChambers):
     """A motor of ``modules`` rotary piston modules with rotary valves: the control volume of chapter 6's module.
 
     The n_b blades of a module and the n_b vanes between them make 2 n_b chambers, alternately A (growing while
@@ -495,9 +494,10 @@ class RotaryMotorModel(ChamberMotor):
     chambers, as the axial module is, whose volume per unit of the ring's travel z is
     A_vol = n_b A_b r_b / (r_ps tan lambda) (the rotary piston turns z / (r_ps tan lambda)). It is solved by the
     same parts as the axial motor (:class:`pmcalc.control_volume.ChamberMotor`: the ports and their timing, the
-    gap law in every regime, the chamber's stiffness with cavitation, the periodic solve, the quadratures).
+    gap law in every regime, the chamber's stiffness with cavitation, the periodic solve, the quadratures); its
+    drive (``module``, a :class:`pmcalc.control_volume.rotary.RotaryDrive`) is the axial piston's sibling.
 
-    What the block diagram leaves out, here in:
+    What the block diagram leaves out, here in (:class:`pmcalc.control_volume.rotary.RotaryChambers`):
 
     - an **end clearance** and **real ports**: each chamber's port is a slot in the end plate beside its vane,
       sized for ``port_drop`` at the design flow's peak, which the blade must not cover at the end of its
@@ -509,8 +509,11 @@ class RotaryMotorModel(ChamberMotor):
     - the friction of the **power screw**, of the **two thrust bearings** that carry the ring's force on the
       rotary piston, and of the ring's **anti-rotation spline**, and the harmonic drive's (eqs. 12-15).
 
-    Build with :meth:`from_data`; change with :meth:`with_` (which rebuilds the stroke and ports). ``rotary`` is
-    the rotary module (its block diagram, at the stroke the ports leave); ``module`` the harmonic drive as the
+    The fields are the design values of ``data/rotary_module.toml`` (the module), ``data/rotary_control_volume.toml``
+    (what the block diagram leaves out) and the valves', orifice's and fluid's of ``data/control_volume.toml``;
+    ``stroke``, ``lead_angle`` and ``port_area`` are derived unless given. Build with :meth:`from_data`, change
+    with :meth:`with_` (``dataclasses.replace``: the stroke, the ports and the dead volume follow the geometry).
+    ``rotary`` is the rotary module (its block diagram, at the stroke the ports leave); ``module`` the drive as the
     solve sees it.
 
     >>> from pmcalc import Q_
@@ -522,63 +525,151 @@ class RotaryMotorModel(ChamberMotor):
     (270, 205, 'motor')
     """
 
-    rotary: RotaryModule
+    # the rotary module (data/rotary_module.toml)
+    harmonics: int
+    blades: int
+    friction: float
+    screw_friction: float
+    inner_radius: pint.Quantity
+    outer_radius: pint.Quantity
+    blade_length: pint.Quantity
+    blade_thickness: pint.Quantity
+    vane_thickness: pint.Quantity
+    screw_radius: pint.Quantity
+    cam_radius: pint.Quantity
+    ring_mass: pint.Quantity
+    law: str
+    pressure_angle_tangent: float  # the design's maximum pressure angle, which the lead angle keeps
+    housing_diameter: pint.Quantity
+    # what the block diagram leaves out (data/rotary_control_volume.toml)
+    end_clearance: pint.Quantity
+    port_drop: pint.Quantity  # the ports' drop at the design speed's peak flow: their size
+    design_speed: pint.Quantity
+    port_land: pint.Quantity
+    port_passage_length: pint.Quantity
+    blade_clearance: pint.Quantity
+    hub_clearance: pint.Quantity
+    face_land: pint.Quantity
+    hub_bore_radius: pint.Quantity
+    screw_sleeve_length: pint.Quantity
+    steel_density: pint.Quantity
+    thrust_bearing_friction: float
+    thrust_bearing_radius: pint.Quantity
+    spline_friction: float
+    spline_radius: pint.Quantity
+    # shared with the axial motor (data/control_volume.toml)
+    port_ramp: pint.Quantity
+    valve_advance: pint.Quantity
+    valve_overlap: pint.Quantity
+    discharge_coefficient: float
+    orifice_transition: pint.Quantity
+    temperature: pint.Quantity
+    free_gas: float
+    gas_exponent: float
+    liner_modulus: pint.Quantity
+    liner_poisson: float
     modules: int
-    port_area: pint.Quantity
-    dead_volume: pint.Quantity
-    values: tuple  # (name, value) of the design values of the three data files, after the overrides
+    #: The blades' stroke: None for what the packing limit, the end clearance and the ports leave.
+    stroke: pint.Quantity | None = None
+    #: The power screw's lead angle: None for the one that keeps the design's maximum pressure angle.
+    lead_angle: pint.Quantity | None = None
+    #: The ports' open area (all of a module's chambers of a kind): None for the one sized for ``port_drop``;
+    #: :attr:`port_area` is the area either way.
+    given_port_area: pint.Quantity | None = None
     compression: str = "isentropic"
     gap_law: str = "regimes"
     fluid: object = "water"
 
     def __post_init__(self):
-        self.check_timing()
+        self.check_timing()  # builds the module, its stroke and ports: their errors raise here
 
     # -- construction -------------------------------------------------------------------------------------------
+    @staticmethod
+    def _normalised(values: dict) -> dict:
+        """Keywords as fields: ``port_area`` the given area, the dimensionless values floats, the counts ints, the
+        fluid a fluid."""
+        out = dict(values)
+        if "port_area" in out:
+            out["given_port_area"] = out.pop("port_area")
+        for key in _PLAIN:
+            if key in out:
+                out[key] = plain(out[key])
+        for key in ("harmonics", "blades", "modules"):
+            if key in out:
+                out[key] = count(out[key].m if isinstance(out[key], pint.Quantity) else out[key], key)
+        if "fluid" in out:
+            out["fluid"] = power_fluid(out["fluid"])
+        return out
+
     @classmethod
     def from_data(cls, modules=None, **overrides) -> RotaryMotorModel:
         """The two-module motor of the data files; keywords override a design value of
         ``data/rotary_module.toml`` (``harmonics``, ``blades``, ``blade_length``, ``friction``, ...),
         ``data/rotary_control_volume.toml`` (``end_clearance``, ``port_drop``, ``blade_clearance``, ...), the
-        shared ones of ``data/control_volume.toml`` (``temperature``, ``port_ramp``, ...), or ``port_area``
-        (instead of the one ``port_drop`` sizes), ``fluid`` (``"water"``, a mud's name or a
+        shared ones of ``data/control_volume.toml`` (``temperature``, ``port_ramp``, ...), or ``stroke``,
+        ``lead_angle``, ``port_area`` (instead of the ones derived), ``fluid`` (``"water"``, a mud's name or a
         :class:`pmcalc.fluid.DrillingMud`), ``compression``, ``gap_law``."""
-        from .control_volume import design as axial_cv_design
-        from .control_volume.model import power_fluid
-
-        module_keys = {f.name for f in fields(RotaryModule)} | set(design())
-        known = module_keys | set(_OWN_KEYS) | set(SHARED_KEYS) | set(_OPTIONS)
-        unknown = set(overrides) - known
+        names = {f.name for f in fields(cls)} - {"given_port_area"} | {"port_area"}
+        unknown = set(overrides) - names
         if unknown:
-            raise TypeError(f"no design value {sorted(unknown)}; known: {sorted(known)}")
-        own = {k: p.value for k, p in cv_design().items()}
-        shared = {k: axial_cv_design()[k].value for k in SHARED_KEYS}
-        own.update({k: v for k, v in overrides.items() if k in _OWN_KEYS})
-        shared.update({k: v for k, v in overrides.items() if k in SHARED_KEYS})
-        module_over = {k: v for k, v in overrides.items() if k in module_keys}
-        n_mod = count(own["modules"].m if modules is None else modules, "modules")
-        fluid = power_fluid(overrides.get("fluid", "water"))
-        probe = RotaryModule.from_data(**{k: v for k, v in module_over.items() if k != "stroke"})
+            raise TypeError(f"no design value {sorted(unknown)}; known: {sorted(names)}")
+        d, own, shared = design(), cv_design(), axial_cv_design()
+        values = {k: d[k].value for k in (*MODULE_FIELDS, "pressure_angle_tangent", "housing_diameter")}
+        values.update({k: own[k].value for k in OWN_KEYS})
+        values.update({k: shared[k].value for k in SHARED_KEYS})
+        values.update(overrides)
+        values["modules"] = own["modules"].value if modules is None else modules
+        return cls(**cls._normalised(values))
+
+    def with_(self, **changes) -> RotaryMotorModel:
+        """A copy with some design values changed (``dataclasses.replace``; ``port_area`` is the given area): the
+        stroke, the ports and the dead volume follow the geometry unless given."""
+        return replace(self, **self._normalised(changes))
+
+    @property
+    def values(self) -> tuple:
+        """(name, value) of the design values of the control volume's and the shared data files, the modules and a
+        given port area."""
+        names = (*OWN_KEYS, *SHARED_KEYS, "modules") + (() if self.given_port_area is None else ("port_area",))
+        return tuple(sorted((k, self.value(k)) for k in names))
+
+    def value(self, name: str):
+        """A design value of the motor (after the overrides): ``value("end_clearance")``, ..."""
+        if name == "port_area":
+            return self.port_area
+        if name not in {f.name for f in fields(self)}:
+            raise KeyError(f"no design value {name!r}; known: {sorted(f.name for f in fields(self))}")
+        return getattr(self, name)
+
+    # -- the geometry the ports leave -------------------------------------------------------------------------------
+    @cached_property
+    def _layout(self) -> tuple:
+        """(the rotary module at the stroke left, the ports' area (m**2), the dead volume (m**3)). The ports: each
+        chamber's slot in the end plate, sized for port_drop at the peak of the flow a module draws at the design
+        speed (water at 20 C, 998.2 kg/m**3: sized once, not per fluid). That flow is the stroke's, and the stroke is
+        what the ports and the end clearance leave: alpha = alpha_max - 2 (delta + c alpha), with the port's arc
+        c alpha, solved in closed form."""
+        module_over = {k: getattr(self, k) for k in MODULE_FIELDS}
+        module_over["pressure_angle_tangent"] = Q_(self.pressure_angle_tangent, "dimensionless")
+        if self.lead_angle is not None:
+            module_over["lead_angle"] = self.lead_angle
+        probe = RotaryModule.from_data(**module_over)
         si = probe.parameters_si
         r_1, r_2, n_b = si["r_1"], si["r_2"], probe.blades
-        span = r_2 - r_1 - 2 * float(arg(own["port_land"], "port_land", "L_l", high=(r_2 - r_1) / 2))
-        # The ports: each chamber's slot in the end plate, sized for port_drop at the peak of the flow a module draws
-        # at the design speed (water at 20 C, 998.2 kg/m**3: sized once, not per fluid). That flow is the stroke's,
-        # and the stroke is what the ports and the end clearance leave: alpha = alpha_max - 2 (delta + c alpha),
-        # with the port's arc c alpha, solved in closed form.
-        C_d = float(_plain(shared["discharge_coefficient"]))
+        span = r_2 - r_1 - 2 * float(arg(self.port_land, "port_land", "L_l", high=(r_2 - r_1) / 2))
+        C_d = self.discharge_coefficient
         r_mid = 0.5 * (r_1 + r_2)
-        end = float(arg(own["end_clearance"], "end_clearance", "L_l", low=0.0, low_inclusive=True)) / r_1
+        end = float(arg(self.end_clearance, "end_clearance", "L_l", low=0.0, low_inclusive=True)) / r_1
         th = np.linspace(0.0, 2 * math.pi / probe.harmonics, 4000, endpoint=False)  # a uniform periodic grid
         v = np.abs(probe.cam.velocity_si(th))
         peak_over_mean = float(v.max() / v.mean())
-        drop = float(arg(own["port_drop"], "port_drop", "Delta_p_m"))
-        omega = float(speed(own["design_speed"], "design_speed"))
+        drop = float(arg(self.port_drop, "port_drop", "Delta_p_m"))
+        omega = float(speed(self.design_speed, "design_speed"))
         # the module's displacement per radian of stroke, and the port area per radian of stroke
         d_alpha = 2 * probe.harmonics * n_b * si["L_b"] * (r_2**2 - r_1**2) / 2
         area_per_alpha = d_alpha * omega / (2 * math.pi) * peak_over_mean / (C_d * math.sqrt(2 * drop / 998.2))
-        if "port_area" in overrides:
-            A_total = float(arg(overrides["port_area"], "port_area", "A_max"))
+        if self.given_port_area is not None:
+            A_total = float(arg(self.given_port_area, "port_area", "A_max"))
             port_arc = A_total / n_b / (span * r_mid)
             alpha = probe.stroke_limit_si - 2 * (end + port_arc)
         else:
@@ -587,8 +678,8 @@ class RotaryMotorModel(ChamberMotor):
             A_total = area_per_alpha * alpha
             port_arc = c * alpha
         lost = 2 * (end + port_arc)
-        if "stroke" in module_over:
-            alpha = float(arg(module_over["stroke"], "stroke", "alpha"))
+        if self.stroke is not None:
+            alpha = float(arg(self.stroke, "stroke", "alpha"))
         if alpha <= 0 or alpha + lost > probe.stroke_limit_si * (1 + 1e-9):
             raise ValueError(
                 f"no stroke is left: the blades' packing limit {sigfig(math.degrees(probe.stroke_limit_si))} deg "
@@ -598,174 +689,21 @@ class RotaryMotorModel(ChamberMotor):
                 "the stroke is (0, that]: fewer blades, a larger port_drop or a smaller end_clearance")
         module = RotaryModule.from_data(**{**module_over, "stroke": Q_(alpha, "rad").to("deg")})
         L_b = module.parameters_si["L_b"]
-        passage = float(arg(own["port_passage_length"], "port_passage_length", "L_l"))
+        passage = float(arg(self.port_passage_length, "port_passage_length", "L_l"))
         V_0 = n_b * (0.5 * (end + port_arc) * (r_2**2 - r_1**2) * L_b + A_total / n_b * passage)
-        # every design value after the overrides, and the overrides of the module and the ports themselves, so that
-        # with_ rebuilds the same motor with a change
-        given = {k: v for k, v in overrides.items() if k in module_keys or k == "port_area"}
-        values = {**own, **shared, **given, "modules": n_mod}
-        return cls(rotary=module, modules=n_mod, port_area=Q_(A_total, "m**2").to("in**2"),
-                   dead_volume=Q_(V_0, "m**3").to("in**3"), values=tuple(sorted(values.items())),
-                   compression=overrides.get("compression", "isentropic"),
-                   gap_law=overrides.get("gap_law", "regimes"), fluid=fluid)
+        return module, A_total, V_0
 
     @cached_property
-    def _overrides(self) -> dict:
-        return dict(self.values)
-
-    def value(self, name: str):
-        """A design value of the motor (after the overrides): ``value("end_clearance")``, ..."""
-        try:
-            return self._overrides[name]
-        except KeyError:
-            raise KeyError(f"no design value {name!r}; known: {sorted(self._overrides)}") from None
-
-    def with_(self, **changes) -> RotaryMotorModel:
-        """A copy with some design values changed, rebuilt from the data (the stroke, the ports and the dead
-        volume follow the geometry)."""
-        m = self.rotary
-        kept = {**{k: v for k, v in self._overrides.items() if k != "modules"}, "harmonics": m.harmonics,
-                "blades": m.blades, "friction": m.friction, "screw_friction": m.screw_friction, "law": m.law,
-                "compression": self.compression, "gap_law": self.gap_law, "fluid": self.fluid}
-        for f in ("inner_radius", "outer_radius", "blade_length", "blade_thickness", "vane_thickness",
-                  "screw_radius", "cam_radius", "ring_mass"):
-            kept[f] = getattr(m, f)
-        modules = changes.pop("modules", self.modules)
-        return RotaryMotorModel.from_data(modules=modules, **{**kept, **changes})
-
-    # -- the SI core ---------------------------------------------------------------------------------------------
-    @cached_property
-    def si(self) -> RotarySI:
-        v = self._overrides
-        m = self.rotary
-        s = m.parameters_si
-        r_1, r_2, L_b, n_b = s["r_1"], s["r_2"], s["L_b"], m.blades
-        housing = float(arg(design()["housing_diameter"].value, "housing_diameter", "d_o", low=2 * r_2))
-        rho_s = float(arg(v["steel_density"], "steel_density", "rho"))
-        r_0 = float(arg(v["hub_bore_radius"], "hub_bore_radius", "r", high=r_1))
-        sleeve = float(arg(v["screw_sleeve_length"], "screw_sleeve_length", "L_l"))
-        r_ps, lam = s["r_ps"], s["lambda_ps"]
-        # the rotary piston: its hub (a tube r_0..r_1), its blades (plates r_1..r_2) and the screw's sleeve
-        # (1/4 in thick at the screw radius)
-        t_sl = Q_(0.25, "in").to("m").m
-        I_hub = rho_s * math.pi * L_b * (r_1**4 - r_0**4) / 2
-        span, r_mid = r_2 - r_1, 0.5 * (r_1 + r_2)
-        I_blades = n_b * rho_s * s["t_b"] * L_b * span * (r_mid**2 + span**2 / 12)
-        a, b = r_ps - t_sl / 2, r_ps + t_sl / 2
-        I_sleeve = rho_s * math.pi * sleeve * (b**4 - a**4) / 2
-        mu_tb = float(friction_coefficient(_plain(v["thrust_bearing_friction"]), "thrust_bearing_friction"))
-        r_tb = float(arg(v["thrust_bearing_radius"], "thrust_bearing_radius", "r"))
-        mu_sp = float(friction_coefficient(_plain(v["spline_friction"]), "spline_friction"))
-        r_sp = float(arg(v["spline_radius"], "spline_radius", "r"))
-        eta_ps = m.screw_efficiency
-        lead = r_ps * math.tan(lam)
-        eta_sp = 1 - mu_sp * lead / (eta_ps * r_sp)
-        if eta_sp <= 0:
-            raise ValueError(f"spline_friction = {mu_sp} locks the ring: its friction force exceeds the screw's "
-                             f"axial force (valid range: below {sigfig(eta_ps * r_sp / lead)} for this screw)")
-        E = float(arg(v["liner_modulus"], "liner_modulus", "E_y"))
-        nu = float(number(_plain(v["liner_poisson"]), "liner_poisson", "nu_p", high=0.5))
-        return RotarySI(
-            V_0=float(arg(self.dead_volume, "dead_volume", "V_0")),
-            # a module's ports cannot be larger than the end plate's annulus they are cut in
-            A_max=float(arg(self.port_area, "port_area", "A_max", low=0.0, low_inclusive=True,
-                            high=math.pi * (r_2**2 - r_1**2), high_inclusive=True)),
-            **shared_si(**{k: v[k] for k in SHARED_SI_KEYS}),
-            # the chambers' outer wall is the housing's bore (the blades' tips seal on it): its compliance
-            K_c=liner_stiffness_si(2 * r_2, housing, E, nu),
-            A_vol=n_b * m.blade_area_si * m.pressure_centroid_si / lead,
-            I_rp=I_hub + I_blades + I_sleeve,
-            eta_screw=eta_ps,
-            eta_thrust=1 / (1 + mu_tb * r_tb * eta_ps / lead),
-            eta_spline=eta_sp,
-        )
+    def rotary(self) -> RotaryModule:
+        """The rotary module at the stroke the ports and the end clearance leave (or the one given)."""
+        return self._layout[0]
 
     @cached_property
-    def module(self) -> AxialModule:
-        """The harmonic drive loaded by the ring, as the solve's module (``rotary`` is the rotary module itself):
-        the ring's cam, the chambers' volume per unit of its travel as the area (so that its displacement is the
-        module's), the ring's mass, the harmonic drive's friction."""
-        return AxialModule(self.rotary.cam, Q_(self.si.A_vol, "m**2"), self.rotary.ring_mass, self.rotary.friction)
+    def port_area(self) -> pint.Quantity:
+        """The ports' open area (in**2): the one sized for ``port_drop``, or the one given."""
+        return Q_(self._layout[1], "m**2").to("in**2")
 
-    # -- what the solve needs (ChamberMotor) ------------------------------------------------------------------------
-    def _lengths(self):
-        s = self.rotary.parameters_si
-        return s["r_1"], s["r_2"], s["L_b"], self.rotary.blades, s["t_b"], s["t_v"]
-
-    def gaps(self) -> dict[str, Gap]:
-        """The leakage paths of a module, all n_b blades and vanes together: across each blade (its tip on the
-        housing bore and its two sides on the end plates, over the blade's thickness), across each vane (its tip
-        on the hub, over the vane's thickness), and from each lumped chamber across the hub's end faces to the
-        rotor's bore (the exhaust: two faces, over the chambers' half of the hub's circumference, on the land)."""
-        r_1, r_2, L_b, n_b, t_b, t_v = self._lengths()
-        v = self._overrides
-        c_b = float(arg(v["blade_clearance"], "blade_clearance", "c_r", low=0.0, low_inclusive=True))
-        c_h = float(arg(v["hub_clearance"], "hub_clearance", "c_r", low=0.0, low_inclusive=True))
-        land = float(arg(v["face_land"], "face_land", "L_l"))
-        return {"blade": Gap(n_b * (L_b + 2 * (r_2 - r_1)), c_b, t_b, 0.0, self.gap_law),
-                "hub": Gap(n_b * L_b, c_h, t_v, 0.0, self.gap_law),
-                "gland": Gap(2 * math.pi * r_1, c_b, land, 0.0, self.gap_law)}
-
-    def gap_drags_si(self, omega: float) -> dict[str, float]:
-        """The walls' drag flow across (A to B) per unit of the ring's dz/dtheta: -(c/2) U for each gap, the blades'
-        tips moving at r_2 psi', their sides at the mid radius, the hub under the vanes at r_1, with
-        psi' = omega dz/dtheta / (r_ps tan lambda)."""
-        r_1, r_2, L_b, n_b, _, _ = self._lengths()
-        g = self.gaps()
-        s = self.rotary.parameters_si
-        lead = s["r_ps"] * math.tan(s["lambda_ps"])
-        r_mid = 0.5 * (r_1 + r_2)
-        blade = g["blade"].clearance / 2 * n_b * (L_b * r_2 + 2 * (r_2 - r_1) * r_mid)
-        hub = g["hub"].clearance / 2 * n_b * L_b * r_1
-        return {"blade": -blade * omega / lead, "hub": -hub * omega / lead}
-
-    @property
-    def rotary_inertia_mass_si(self) -> float:
-        """The rotary piston's inertia reflected to the ring, I_RP / (r_ps tan lambda)^2 (kg)."""
-        s = self.rotary.parameters_si
-        return self.si.I_rp / (s["r_ps"] * math.tan(s["lambda_ps"])) ** 2
-
-    @property
-    def moving_mass_si(self) -> float:
-        """The ring's mass and the rotary piston's inertia reflected to it (kg)."""
-        return self.rotary.ring_mass_si + self.rotary_inertia_mass_si
-
-    @property
-    def port_count(self) -> int:
-        """Each of the n_b chambers of a kind has its own port: A_max is shared by n_b slots."""
-        return self.rotary.blades
-
-    @property
-    def chain_efficiency(self) -> float:
-        """eta_ps eta_tb eta_sp: the power screw, the thrust bearings and the spline, in the motoring direction."""
-        si = self.si
-        return si.eta_screw * si.eta_thrust * si.eta_spline
-
-    def cam_force_si(self, th, P_A, P_B, omega):
-        """(F_A on the harmonic drive, F_A without the losses before it) at angles th. The blades' torque less the
-        rotary piston's inertia, reflected to the ring, A_vol (P_A - P_B) - I_RP zddot / (r_ps tan lambda)^2, passes
-        the power screw, the thrust bearings and the spline (their efficiency eta when it drives the ring, 1/eta
-        when the ring drives it back); the ring's own inertia follows."""
-        mod, si = self.module, self.si
-        zdd = mod.cam.acceleration_si(th) * omega**2
-        zdot = mod.cam.velocity_si(th) * omega
-        drive = si.A_vol * (np.asarray(P_A) - np.asarray(P_B)) - self.rotary_inertia_mass_si * zdd
-        eta = self.chain_efficiency
-        through = np.where(drive * zdot >= 0, eta * drive, drive / eta)
-        ring = self.rotary.ring_mass_si * zdd
-        return through - ring, drive - ring
-
-    # -- the block diagram's prediction for the same module ----------------------------------------------------------
-    def block_diagram_si(self, flow_rate: float, dp: float) -> dict:
-        """Chapter 6's lossless block diagram for this motor's module (its stroke and lead angle): the mean speed
-        Q / D (rad/s) and the mean torque dp D / (2 pi) (N m), with ``modules`` modules."""
-        D = self.rotary.displacement_si * self.modules
-        return {"speed": 2 * math.pi * flow_rate / D, "torque": dp * D / (2 * math.pi),
-                "mechanical_torque": self.modules * self.rotary.torque_si(dp)}
-
-    @property
-    def packing_displacement(self):
-        """The displacement at the blades' packing limit, chapter 6's module (in**3/rev, all modules): D is
-        proportional to the stroke."""
-        s = self.rotary.parameters_si
-        return self.displacement * (self.rotary.stroke_limit_si / s["alpha"])
+    @cached_property
+    def dead_volume(self) -> pint.Quantity:
+        """A chamber's volume at the end of its stroke with its port's passage (in**3)."""
+        return Q_(self._layout[2], "m**3").to("in**3")

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 import pint
@@ -64,18 +65,41 @@ class SwashPlateMotor:
     swash_angle: pint.Quantity
 
     def __post_init__(self):
-        object.__setattr__(self, "pistons", count(self.pistons, "pistons"))
-        alpha = arg(self.swash_angle, "swash_angle", "alpha_b", high=math.pi / 4)
-        object.__setattr__(self, "swash_angle_si", float(alpha))
-        object.__setattr__(self, "pitch_radius_si", float(arg(self.pitch_radius, "pitch_radius", "R_s")))
-        object.__setattr__(self, "piston_bore_si", float(arg(self.piston_bore, "piston_bore", "d_p")))
-        stroke = float(relation(stroke_relation, "S")(R_s=self.pitch_radius_si, alpha_b=self.swash_angle_si))
-        object.__setattr__(self, "stroke_si", stroke)
-        object.__setattr__(self, "piston_area_si", float(relation(piston_area, "A_p")(d_p=self.piston_bore_si)))
-        object.__setattr__(self, "displacement_si", float(relation(displacement_relation, "D_p")(
-            n_p=self.pistons, d_p=self.piston_bore_si, S=stroke)))
-        # To a piston the plate is a one-harmonic barrel cam of this stroke at the pitch radius.
-        object.__setattr__(self, "cam", HarmonicCam(Q_(stroke, "m"), self.pitch_radius, 1))
+        # Validated once, in this order; the SI values are cached properties.
+        count(self.pistons, "pistons")
+        self.swash_angle_si, self.pitch_radius_si, self.piston_bore_si  # noqa: B018 - validated (and cached) here
+
+    @cached_property
+    def swash_angle_si(self) -> float:
+        return float(arg(self.swash_angle, "swash_angle", "alpha_b", high=math.pi / 4))
+
+    @cached_property
+    def pitch_radius_si(self) -> float:
+        return float(arg(self.pitch_radius, "pitch_radius", "R_s"))
+
+    @cached_property
+    def piston_bore_si(self) -> float:
+        return float(arg(self.piston_bore, "piston_bore", "d_p"))
+
+    @cached_property
+    def stroke_si(self) -> float:
+        """S = 2 R_s tan(alpha_b) (m)."""
+        return float(relation(stroke_relation, "S")(R_s=self.pitch_radius_si, alpha_b=self.swash_angle_si))
+
+    @cached_property
+    def piston_area_si(self) -> float:
+        return float(relation(piston_area, "A_p")(d_p=self.piston_bore_si))
+
+    @cached_property
+    def displacement_si(self) -> float:
+        """D_p = n_p (pi/4) d_p^2 S (m**3/rev)."""
+        return float(relation(displacement_relation, "D_p")(n_p=int(self.pistons), d_p=self.piston_bore_si,
+                                                              S=self.stroke_si))
+
+    @cached_property
+    def cam(self) -> HarmonicCam:
+        """To a piston the plate is a one-harmonic barrel cam of this stroke at the pitch radius."""
+        return HarmonicCam(Q_(self.stroke_si, "m"), self.pitch_radius, 1)
 
     @property
     def piston_area(self):

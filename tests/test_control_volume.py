@@ -132,8 +132,7 @@ def test_the_half_period_symmetry_holds(model):
 
 
 def test_lossless_limit_is_dp_d_over_2pi(model):
-    lossless = model.with_(port_area=Q_(3.0, "in**2"), clearance=Q_(0, "in"),
-                           module=model.module.with_(friction=0.0))
+    lossless = model.with_(port_area=Q_(3.0, "in**2"), clearance=Q_(0, "in"), friction=0.0)
     r = lossless.simulate(N, PS, PE)
     assert r.mean_torque.to("ft*lbf").m == pytest.approx(r.ideal_torque.to("ft*lbf").m, rel=5e-3)
     assert r.mean_supply_flow.to("gpm").m == pytest.approx(r.ideal_flow.to("gpm").m, rel=5e-3)

@@ -177,8 +177,12 @@ def test_the_bore_has_one_source():
     assert a.mean_torque.m == pytest.approx(b.mean_torque.m, rel=1e-9)
     assert a.mean_torque.to("ft*lbf").m > 600  # the bigger piston: about twice the torque
     m = MotorModel.from_data()
-    with pytest.raises(ValueError, match="is not the annulus of liner_bore and rotor_diameter"):
-        m.with_(module=MotorModel.from_data(liner_bore=bore, liner_outer_diameter=outer).module)
+    # the module is built from the bore and the rotor, never given: its piston is their annulus
+    bigger = m.with_(liner_bore=bore, liner_outer_diameter=outer)
+    annulus = math.pi / 4 * (bore**2 - m.rotor_diameter**2)
+    assert bigger.module.piston_area_si == pytest.approx(annulus.to("m**2").m, rel=1e-12)
+    with pytest.raises(TypeError):
+        m.with_(module=bigger.module)
     assert m.with_(stroke=Q_(1.0, "in")).module.cam.stroke.to("in").m == pytest.approx(1.0)
 
 

@@ -1,8 +1,13 @@
 """The control-volume model of the axial motor (paper sec. 5, eqs. 16-25), as a package whose files show
 the physics.
 
-- :mod:`.model`: the motor (chambers and geometry from the module, one source of the bore), the
+- :mod:`.drive`: what a chamber drive gives the solve (:class:`~.drive.ChamberDrive`, a Protocol): its cam,
+  swept area, moving mass, friction, displacement, ports and the force on the cam;
+- :mod:`.model`: the motor of any drive (:class:`ChamberMotor`), the axial one (:class:`MotorModel`: chambers
+  and geometry from the module, one source of the bore) and a third drive's (:class:`~.model.DriveMotor`), the
   operating point (water from IAPWS), and the right-hand side of eq. (24) with its Jacobian;
+- :mod:`.rotary`: the rotary module's drive and chambers (:class:`~.rotary.RotaryDrive`,
+  :class:`~.rotary.RotaryChambers`), built by :class:`pmcalc.rotary.RotaryMotorModel`;
 - :mod:`.ports`: the rotary valves' timing (one object for arrays, the solver and the quadrature);
 - :mod:`.gaps`: leakage past the piston and along the gland, laminar to turbulent, with the piston's drag;
 - :mod:`.stiffness`: the chamber's effective bulk modulus at its own pressure: liquid (Murnaghan), free gas

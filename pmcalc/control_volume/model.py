@@ -21,17 +21,17 @@ import numpy as np
 import pint
 import sympy as sp
 
-from .. import forces
 from ..axial_module import AxialModule
 from ..axial_module import design as axial_design
 from ..core.data import Parameter, load_parameters
-from ..core.quantities import arg, count, number, speed
+from ..core.quantities import arg, count, number, result, speed
 from ..core.symbols import sym
 from ..core.units import Q_, sigfig
 from ..equations import get
 from ..fluid import DrillingMud, fluid_state_si, mud
 from ..kinematics import cam
 from . import codegen, solver
+from .drive import ChamberDrive
 from .gaps import Gap
 from .ports import PortTiming
 from .stiffness import ChamberFluid, liner_stiffness_si
@@ -148,23 +148,26 @@ MODULE_KEYS = ("law", "stroke", "cam_radius", "harmonics", "piston_mass", "frict
 
 
 class ChamberMotor:
-    """What the periodic solve needs of a motor of identical double-acting modules, written once for the axial
-    module (:class:`MotorModel`) and the rotary one (:class:`pmcalc.rotary.RotaryMotorModel`).
+    """The periodic solve of a motor of identical double-acting modules, written once for any chamber drive: the
+    axial module's piston (:class:`MotorModel`), the rotary module's blades
+    (:class:`pmcalc.rotary.RotaryMotorModel`), a third drive (:class:`DriveMotor`).
 
     Each module has two lumped chambers, A (it grows while the cam rises) and B, of volumes V_0 + A z and
-    V_0 + A (S - z): z the cam follower's travel (the axial piston, or the rotary module's ring) and A the
-    volume swept per unit of it (the piston's annulus; the rotary piston's blades reflected through the power
-    screw). A subclass gives:
+    V_0 + A (S - z): z the cam follower's travel, A the drive's swept area. A motor gives (a frozen dataclass's
+    fields or cached properties):
 
-    - ``module``: an :class:`pmcalc.axial_module.AxialModule` whose cam is the follower's and whose piston area
-      is A (so that its displacement is the module's), its mass the moving mass, its friction the harmonic
-      drive's;
-    - ``modules``, ``si`` (V_0, A_max, theta_r, theta_a, theta_o, C_d, p_cr, T_f, x_g0, n_g, K_c as SI floats),
-      ``compression``, ``gap_law`` and ``fluid`` (``"water"`` or a :class:`pmcalc.fluid.DrillingMud`);
-    - :meth:`gaps`: the leakage paths, named, the chamber-to-exhaust one named ``"gland"`` and at most two
-      across the piston (A to B); :meth:`gap_drags_si`, each one's drag flow of the moving walls;
-    - :meth:`cam_force_si` where the force on the cam is not the pressure's on A less the inertia.
+    - ``module``: the drive, a :class:`pmcalc.control_volume.drive.ChamberDrive` (its cam, swept area, moving
+      mass, friction, displacement, ports and the force on the cam);
+    - ``modules``, ``si`` (a :class:`ChamberSI`: V_0, A_max, theta_r, theta_a, theta_o, C_d, p_cr, T_f, x_g0,
+      n_g, K_c as SI floats), ``compression``, ``gap_law`` and ``fluid`` (``"water"`` or a
+      :class:`pmcalc.fluid.DrillingMud`);
+    - :meth:`gaps`: the leakage paths, named, the chamber-to-exhaust one named ``"gland"`` and one or two
+      across the piston (A to B); :meth:`gap_drags_si`, each one's drag flow of the moving walls.
     """
+
+    module: ChamberDrive
+    modules: int
+    si: ChamberSI
 
     def check_timing(self) -> None:
         """The options and the valve timing in their valid ranges (a subclass's ``__post_init__`` calls it)."""
@@ -192,7 +195,7 @@ class ChamberMotor:
     @property
     def displacement(self):
         """D per module times the modules (in**3/rev)."""
-        return self.module.displacement * self.modules
+        return result(self.module.displacement_si, "D_p") * self.modules
 
     def gaps(self) -> dict[str, Gap]:  # pragma: no cover - every motor defines its own
         raise NotImplementedError
@@ -211,22 +214,18 @@ class ChamberMotor:
 
     @property
     def moving_mass_si(self) -> float:
-        """The mass the cam accelerates (kg): the piston's, or the ring's with the rotary piston's reflected."""
-        return self.module.piston_mass_si
+        """The mass the cam accelerates (kg): the drive's."""
+        return self.module.moving_mass_si
 
     @property
     def port_count(self) -> int:
-        """The ports a lumped chamber's open area ``A_max`` is shared by (one for the axial module's valve; the
-        rotary module's n_b chambers of a kind have one each): the jets' diameter is that of one port."""
-        return 1
+        """The ports a lumped chamber's open area ``A_max`` is shared by (the drive's): the jets' diameter is that
+        of one port."""
+        return self.module.port_count
 
     def cam_force_si(self, th, P_A, P_B, omega):
-        """(F_A on the cam follower, F_A without the losses before the cam) at angles th: eq. (11),
-        A (P_A - P_B) - m zddot, both (the axial piston pushes the cam directly)."""
-        mod = self.module
-        zdd = mod.cam.acceleration_si(th) * omega**2
-        force = forces.piston_reaction_si(mod.piston_area_si, P_A, P_B, self.moving_mass_si, zdd)
-        return force, force
+        """(F_A on the cam follower, F_A without the losses before the cam) at angles th: the drive's."""
+        return self.module.cam_force_si(th, P_A, P_B, omega)
 
     def fluid_state_si(self, T: float, p: float):
         """The power fluid's state (:func:`pmcalc.fluid.fluid_state_si`): water, or the mud of ``fluid``."""
@@ -245,7 +244,7 @@ class ChamberMotor:
 
     def volumes_si(self, th):
         """V_A, V_B (m**3) and dV_A/dtheta, dV_B/dtheta (m**3/rad) at rotor angles th."""
-        c, A = self.module.cam, self.module.piston_area_si
+        c, A = self.module.cam, self.module.swept_area_si
         z, v = c.displacement_si(th), c.velocity_si(th)
         V0 = self.si.V_0
         return V0 + A * z, V0 + A * (c.stroke_si - z), A * v, -A * v
@@ -292,7 +291,7 @@ class ChamberMotor:
         q_orifice, dq_orifice, _ = _orifice()
         eq24 = _eq24()
         kin = self.module.cam.scalar_si()
-        A, S, V0 = self.module.piston_area_si, self.module.cam.stroke_si, self.si.V_0
+        A, S, V0 = self.module.swept_area_si, self.module.cam.stroke_si, self.si.V_0
         areas = self.ports.scalar()
         across = [g.scalar(op.rho, op.mu, op.yield_stress) for g in self.across_gaps().values()]
         gland = self.gaps()["gland"].scalar(op.rho, op.mu, op.yield_stress)
@@ -350,7 +349,7 @@ class ChamberMotor:
             raise ValueError(f"the compiled solve takes one or two gaps across the piston, not {len(across)}")
         slots = (("p_", across[0]), ("g_", self.gaps()["gland"]), ("b_", across[1] if len(across) > 1 else None))
         values = dict(law=compiled.LAWS.index(self.module.cam.law), S=self.module.cam.stroke_si,
-                      m=self.module.cam.harmonics, A=self.module.piston_area_si, V0=si.V_0, period=ports.period,
+                      m=self.module.cam.harmonics, A=self.module.swept_area_si, V0=si.V_0, period=ports.period,
                       A_max=si.A_max, r0=r0, r1=r1, rr=ports.window_ramp(r0, r1), t0=t0, t1=t1,
                       tr=ports.window_ramp(t0, t1),
                       k=si.C_d * math.sqrt(2 / op.rho), p_cr=si.p_cr, P_s=op.P_s, P_e=op.P_e, omega=op.omega,
@@ -483,11 +482,19 @@ class ChamberMotor:
 class MotorModel(ChamberMotor):
     """A motor of ``modules`` identical axial modules with rotary valves, in water (or a drilling mud).
 
-    Fields are the design values of ``data/axial_module.toml`` (the module) and ``data/control_volume.toml``
-    (valves, clearances, water, the liner); build with :meth:`from_data`, change with :meth:`with_`.
+    Fields are the design values of ``data/axial_module.toml`` (the module: its cam law, stroke, cam radius and
+    harmonics, the piston's mass and the ball transfer's friction) and ``data/control_volume.toml`` (valves,
+    clearances, water, the liner); the drive, ``module`` (an :class:`pmcalc.axial_module.AxialModule`), is built
+    from them with the piston's annulus between ``liner_bore`` and ``rotor_diameter``, so that the piston and the
+    gaps have one geometry. Build with :meth:`from_data`, change with :meth:`with_` (``dataclasses.replace``).
     """
 
-    module: AxialModule
+    law: str
+    stroke: pint.Quantity
+    cam_radius: pint.Quantity
+    harmonics: int
+    piston_mass: pint.Quantity
+    friction: float
     modules: int
     dead_volume: pint.Quantity
     clearance: pint.Quantity
@@ -521,14 +528,15 @@ class MotorModel(ChamberMotor):
     ball_diameter: object = None
 
     def __post_init__(self):
+        self.module  # noqa: B018 - the module's values validated (and the module cached) here
         self.check_timing()
-        si = self.si
-        area = math.pi / 4 * (si.d_l**2 - si.d_r**2)
-        if abs(self.module.piston_area_si - area) > 1e-9 * area:
-            have, want = (sigfig(Q_(a, "m**2").to("in**2").m) for a in (self.module.piston_area_si, area))
-            raise ValueError(f"the module's piston area {have} in^2 is not the annulus of liner_bore and "
-                             f"rotor_diameter, {want} in^2: change the bore with with_(liner_bore=...), which "
-                             "rebuilds the module")
+
+    @cached_property
+    def module(self) -> AxialModule:
+        """The drive: the axial module of the cam, the piston's annulus in the liner around the rotor, its mass
+        and friction."""
+        return AxialModule.from_geometry(cam(self.law, self.stroke, self.cam_radius, self.harmonics),
+                                         self.liner_bore, self.rotor_diameter, self.piston_mass, self.friction)
 
     @cached_property
     def si(self) -> MotorSI:
@@ -558,43 +566,28 @@ class MotorModel(ChamberMotor):
         ``rotor_diameter``, and ``port_area``, ``clearance``, ``temperature``, ``eccentricity``, ...)."""
         a = {k: p.value for k, p in axial_design().items()}
         c = {k: p.value for k, p in design().items()}
-        own = {f.name for f in fields(cls)} - {"module", "modules"}
-        unknown = set(overrides) - own - set(MODULE_KEYS)
+        own = {f.name for f in fields(cls)} - {"modules"}
+        unknown = set(overrides) - own
         if unknown:
-            raise TypeError(f"no design value {sorted(unknown)}; known: {sorted(own | set(MODULE_KEYS))}")
+            raise TypeError(f"no design value {sorted(unknown)}; known: {sorted(own)}")
         for key in ("liner_bore", "rotor_diameter"):
             c[key] = a[key]
-        a.update({k: v for k, v in overrides.items() if k in MODULE_KEYS})
-        c.update({k: v for k, v in overrides.items() if k in own})
-        module = AxialModule.from_geometry(cam(a["law"], a["stroke"], a["cam_radius"], a["harmonics"]),
-                                           c["liner_bore"], c["rotor_diameter"], a["piston_mass"], a["friction"])
+        c.update({k: a[k] for k in MODULE_KEYS})
+        c.update(overrides)
         n = c["modules"] if modules is None else modules
         kwargs = {k: c[k] for k in own if k in c}
-        for key in ("discharge_coefficient", "eccentricity", "free_gas", "gas_exponent", "liner_poisson"):
+        for key in ("discharge_coefficient", "eccentricity", "free_gas", "gas_exponent", "liner_poisson", "friction"):
             value = kwargs[key]
             kwargs[key] = float(value.to("dimensionless").m) if isinstance(value, pint.Quantity) else float(value)
+        kwargs["harmonics"] = count(kwargs["harmonics"], "harmonics")
         if "fluid" in kwargs:
             kwargs["fluid"] = power_fluid(kwargs["fluid"])
-        return cls(module=module, modules=count(n, "modules"), **kwargs)
+        return cls(modules=count(n, "modules"), **kwargs)
 
     def with_(self, **changes) -> MotorModel:
-        """A copy with some design values changed. The module's own values (``law``, ``stroke``, ``cam_radius``,
-        ``harmonics``, ``piston_mass``, ``friction``) and the bore and rotor rebuild the module, so that the
-        piston area and the gaps keep one geometry."""
-        module_changes = {k: changes.pop(k) for k in MODULE_KEYS if k in changes}
-        geometry = {k: changes[k] for k in ("liner_bore", "rotor_diameter") if k in changes}
-        if module_changes or geometry:
-            if "module" in changes:
-                raise TypeError("give either module= or the module's values, not both")
-            c = self.module.cam
-            rebuilt_cam = c if not ({"law", "stroke", "cam_radius", "harmonics"} & set(module_changes)) else cam(
-                module_changes.get("law", c.law), module_changes.get("stroke", c.stroke),
-                module_changes.get("cam_radius", c.radius), module_changes.get("harmonics", c.harmonics))
-            changes["module"] = AxialModule.from_geometry(
-                rebuilt_cam, geometry.get("liner_bore", self.liner_bore), geometry.get("rotor_diameter",
-                                                                                     self.rotor_diameter),
-                module_changes.get("piston_mass", self.module.piston_mass),
-                module_changes.get("friction", self.module.friction))
+        """A copy with some design values changed (``dataclasses.replace``): the module's own values (``law``,
+        ``stroke``, ``cam_radius``, ``harmonics``, ``piston_mass``, ``friction``) and the bore and rotor rebuild
+        the module, so that the piston area and the gaps keep one geometry."""
         if "fluid" in changes:
             changes["fluid"] = power_fluid(changes["fluid"])
         return replace(self, **changes)
@@ -605,6 +598,101 @@ class MotorModel(ChamberMotor):
         si = self.si
         return {"piston": Gap(math.pi * (si.d_l + si.d_r), si.c_r, si.L_p, si.e_g, self.gap_law),
                 "gland": Gap(math.pi * si.d_r, si.c_r, si.L_g, si.e_g, self.gap_law)}
+
+    def gap_drags_si(self, omega: float) -> dict[str, float]:
+        """The piston's drag flow, from A to B against its motion: -(W_g c_r / 2) U_w with U_w = omega dz/dtheta,
+        per unit of dz/dtheta."""
+        g = self.gaps()["piston"]
+        return {"piston": -g.width * g.clearance / 2 * omega}
+
+
+def check_drive(module) -> None:
+    """A TypeError unless ``module`` is a :class:`pmcalc.control_volume.drive.ChamberDrive`."""
+    if not isinstance(module, ChamberDrive):
+        raise TypeError(f"module = {module!r} is not a chamber drive: it needs cam, swept_area_si, displacement_si, "
+                        "moving_mass_si, friction, port_count and cam_force_si "
+                        "(pmcalc.control_volume.drive.ChamberDrive)")
+
+
+@dataclass(frozen=True)
+class DriveMotor(ChamberMotor):
+    """``modules`` modules of any chamber drive (a :class:`pmcalc.control_volume.drive.ChamberDrive`) with the
+    rotary valves, the orifice, the fluid and the nuclei of ``data/control_volume.toml``: a third motor is its
+    drive and these values.
+
+    Each module's chambers leak into each other through one gap across the piston (``"piston"``: width
+    ``seal_width``, the drive's perimeter; its wall moves with the follower and drags fluid from A to B), and
+    to the exhaust through the gland (``"gland"``, of ``gland_clearance``: zero, sealed, unless given). The
+    chamber walls are rigid. Build with :meth:`from_data`, change with :meth:`with_`.
+    """
+
+    module: ChamberDrive
+    modules: int
+    dead_volume: pint.Quantity
+    port_area: pint.Quantity
+    clearance: pint.Quantity
+    seal_width: pint.Quantity
+    seal_length: pint.Quantity
+    gland_clearance: pint.Quantity
+    port_ramp: pint.Quantity
+    valve_advance: pint.Quantity
+    valve_overlap: pint.Quantity
+    discharge_coefficient: float
+    orifice_transition: pint.Quantity
+    temperature: pint.Quantity
+    free_gas: float
+    gas_exponent: float
+    compression: str = "isentropic"
+    gap_law: str = "regimes"
+    fluid: object = "water"
+
+    def __post_init__(self):
+        check_drive(self.module)
+        self.check_timing()
+
+    @classmethod
+    def from_data(cls, module: ChamberDrive, modules: int = 1, **overrides) -> DriveMotor:
+        """The motor of ``modules`` of the drive ``module``; the dead volume, the port area, the clearance, the
+        seal's length (the axial piston's) and the valves', the orifice's and the fluid's values from
+        ``data/control_volume.toml``; the seal's width that of a round piston of the drive's swept area, the
+        gland sealed. Keywords override any field by name."""
+        check_drive(module)
+        known = {f.name for f in fields(cls)} - {"module", "modules"}
+        unknown = set(overrides) - known
+        if unknown:
+            raise TypeError(f"no design value {sorted(unknown)}; known: {sorted(known)}")
+        c = design()
+        values = {k: c[k].value for k in ("dead_volume", "port_area", "clearance", *SHARED_SI_KEYS)}
+        values.update(seal_length=c["piston_length"].value, gland_clearance=Q_(0.0, "in"),
+                      seal_width=Q_(math.sqrt(4 * math.pi * module.swept_area_si), "m").to("in"))
+        values.update(overrides)
+        for key in ("discharge_coefficient", "free_gas", "gas_exponent"):
+            value = values[key]
+            values[key] = float(value.to("dimensionless").m) if isinstance(value, pint.Quantity) else float(value)
+        values["fluid"] = power_fluid(values.get("fluid", "water"))
+        return cls(module=module, modules=count(modules, "modules"), **values)
+
+    def with_(self, **changes) -> DriveMotor:
+        """A copy with some values changed (``dataclasses.replace``)."""
+        if "fluid" in changes:
+            changes["fluid"] = power_fluid(changes["fluid"])
+        return replace(self, **changes)
+
+    @cached_property
+    def si(self) -> ChamberSI:
+        """The design values as SI floats, each through the argument boundary once (the walls rigid)."""
+        return ChamberSI(V_0=float(arg(self.dead_volume, "dead_volume", "V_0")),
+                         A_max=float(arg(self.port_area, "port_area", "A_max", low=0.0, low_inclusive=True)),
+                         K_c=math.inf, **shared_si(**{k: getattr(self, k) for k in SHARED_SI_KEYS}))
+
+    def gaps(self) -> dict[str, Gap]:
+        """The piston's seal (chamber to chamber) and the gland (chamber to exhaust)."""
+        width = float(arg(self.seal_width, "seal_width", "L_l"))
+        length = float(arg(self.seal_length, "seal_length", "L_l"))
+        return {"piston": Gap(width, float(arg(self.clearance, "clearance", "c_r", low=0.0, low_inclusive=True)),
+                              length, 0.0, self.gap_law),
+                "gland": Gap(width, float(arg(self.gland_clearance, "gland_clearance", "c_r", low=0.0,
+                                              low_inclusive=True)), length, 0.0, self.gap_law)}
 
     def gap_drags_si(self, omega: float) -> dict[str, float]:
         """The piston's drag flow, from A to B against its motion: -(W_g c_r / 2) U_w with U_w = omega dz/dtheta,
