@@ -21,7 +21,7 @@ from timing import median_time  # noqa: E402
 
 from pmcalc import Q_  # noqa: E402
 from pmcalc.control_volume import MotorModel  # noqa: E402
-from pmcalc.rotary import RotaryMotorModel  # noqa: E402
+from pmcalc.control_volume.rotary import RotaryMotorModel  # noqa: E402
 
 N, PS, PE = Q_(200, "rpm"), Q_(2600, "psi"), Q_(2000, "psi")
 

@@ -10,7 +10,7 @@ fed a flow as a drillstring feeds them, on water and on drilling mud, and the pr
   cycle reaches a requirement.
 
 Any :class:`pmcalc.control_volume.ChamberMotor` (the axial :class:`~pmcalc.control_volume.MotorModel`, the rotary
-:class:`~pmcalc.rotary.RotaryMotorModel`) is accepted; the sweeps take any ``concurrent.futures.Executor``.
+:class:`~pmcalc.control_volume.RotaryMotorModel`) is accepted; the sweeps take any ``concurrent.futures.Executor``.
 """
 
 from __future__ import annotations
@@ -137,7 +137,7 @@ def block_diagram_study(model, rotary_speed, differential_pressures, exhaust_pre
     """What the losses take from a rotary motor: at one speed and each differential pressure, chapter 6's block
     diagram (lossless, dp D / 2 pi and Q = D N; with its screw and harmonic drive efficiencies, eta_ps eta_hd) beside
     the control volume's mean and least torque, its drawn flow, and its losses by kind (hp). ``model`` is a
-    :class:`pmcalc.rotary.RotaryMotorModel`; ``executor`` any ``concurrent.futures.Executor``."""
+    :class:`pmcalc.control_volume.RotaryMotorModel`; ``executor`` any ``concurrent.futures.Executor``."""
     pe = float(arg(exhaust_pressure, "exhaust_pressure", "P_e"))
     dps = Q_(arg(differential_pressures, "differential_pressures", "Delta_p_m"), "Pa").to("psi").m.ravel()
     jobs = [(model, rotary_speed, float(dp), float(Q_(pe, "Pa").to("psi").m)) for dp in dps]

@@ -191,13 +191,14 @@ ROTARY_VARIABLES = {
 def evaluate_rotary(x: dict, req: Requirement, max_modules: int | None = None) -> Design:
     """A rotary motor (``x``: :data:`ROTARY_VARIABLES` as SI floats): a module of n harmonics and n blades with the
     end clearance and the ports of chapter 9 (sized at the requirement's speed), solved by its control volume
-    (:class:`pmcalc.rotary.RotaryMotorModel`) at the requirement's speed and temperature, at least two modules (the
+    (:class:`pmcalc.control_volume.RotaryMotorModel`) at the requirement's speed and temperature, at least two
+    modules (the
     fewest that start from every angle) and as many as meet the torque: its efficiency the overall one, as the
     axial family's. Checks: the torque, the module count, the peak chamber pressure, the harmonic drive's pressure
     angle, cavitation, and the strength checks of :func:`pmcalc.strength.rotary_run_checks` at the whole motor's
     run and the requirement's temperature (the balls at the ring and at the power screw, the rotor inside the hub,
     the hub, the blades and vanes, the housing)."""
-    from .rotary import RotaryMotorModel
+    from .control_volume.rotary import RotaryMotorModel
     max_modules = int(_si("max_modules", "")) if max_modules is None else max_modules
     n = int(round(x["harmonics"]))
     dp = x["differential_pressure"]

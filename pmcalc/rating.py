@@ -2,7 +2,7 @@
 it, and the torque and speed there.
 
 - A **piston motor** (:class:`pmcalc.control_volume.MotorModel` of any module count, or
-  :class:`pmcalc.rotary.RotaryMotorModel`) is rated by its strength (:mod:`pmcalc.strength`, the one set of
+  :class:`pmcalc.control_volume.RotaryMotorModel`) is rated by its strength (:mod:`pmcalc.strength`, the one set of
   checks): the largest differential pressure at which every check holds on the control-volume solution at the
   rated speed, its loads the peaks over the revolution (the ball's force, the rotor's torque, the chambers'
   pressure), its allowables at the temperature. The worst check's ratio grows with the pressure, so Brent's method
@@ -129,7 +129,8 @@ def rating(motor, temperature=None, *, rotary_speed=None, exhaust_pressure=None)
     """The ``motor``'s rating at ``temperature`` (a quantity; default the model's own, or 20 C for the PDM).
 
     ``motor`` is a :class:`pmcalc.pdm.PDM`, a :class:`pmcalc.control_volume.MotorModel` or a
-    :class:`pmcalc.rotary.RotaryMotorModel`. A piston motor is rated at ``rotary_speed`` (default the design's 200
+    :class:`pmcalc.control_volume.RotaryMotorModel`. A piston motor is rated at ``rotary_speed`` (default the
+    design's 200
     rpm) over ``exhaust_pressure`` (absolute; default the design's 2000 psi) by :func:`rating_si`; its torque is
     the control volume's mean there. Just above the rating the binding check fails; at and below it every check
     holds.

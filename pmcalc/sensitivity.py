@@ -63,12 +63,14 @@ def axial_parameters() -> dict[str, Range]:
 
 @cache
 def rotary_parameters() -> dict[str, Range]:
-    """The ranges of the rotary motor's assumed values that :meth:`pmcalc.rotary.RotaryMotorModel.from_data` takes:
+    """The ranges of the rotary motor's assumed values that :meth:`pmcalc.control_volume.RotaryMotorModel.from_data`
+    takes:
     the module's (``data/rotary_module.toml``: its fields, and the pressure angle its lead angle is configured
     for), its control volume's (``data/rotary_control_volume.toml``) and those it shares with the axial motor
     (``data/control_volume.toml``: the valves, the orifice, the gas)."""
-    from .rotary import RotaryModule, RotaryMotorModel
-    from .rotary import cv_design as rotary_cv_design
+    from .control_volume.rotary import RotaryMotorModel
+    from .control_volume.rotary import cv_design as rotary_cv_design
+    from .rotary import RotaryModule
     from .rotary import design as rotary_design
     motor_values = {name for name, _ in RotaryMotorModel.from_data().values}  # the control volume's and shared ones
     accepted = {f.name for f in fields(RotaryModule)} | {"pressure_angle_tangent"} | motor_values
@@ -107,10 +109,10 @@ def axial_outputs(temperature=None, **values) -> dict:
 
 
 def rotary_outputs(**values) -> dict:
-    """The rotary motor of the data files (two modules, :class:`pmcalc.rotary.RotaryMotorModel`) with ``values``
+    """The rotary motor of the data files (two modules, :class:`pmcalc.control_volume.RotaryMotorModel`) with ``values``
     overriding its design values, solved by its control volume at the design point: the outputs of
     :data:`ROTARY_OUTPUTS` (torque in ft*lbf), the efficiencies as the ratios :func:`axial_outputs` gives."""
-    from .rotary import RotaryMotorModel
+    from .control_volume.rotary import RotaryMotorModel
     model = RotaryMotorModel.from_data(**values)
     speed, supply, exhaust = _design_point()
     run = model.simulate(speed, supply, exhaust, rtol=1e-5, periodic_tol=1e-4, points=361, warn=False)

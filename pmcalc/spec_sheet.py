@@ -12,7 +12,7 @@ the report's models; this module only gathers them by one rule per motor kind:
   rating and temperature limit from :mod:`pmcalc.rating` (the elastomer's 177 C, ``data/strength.toml``). Its point
   at the rating is the middle of its flow range at the operating differential pressure (:mod:`pmcalc.pdm`). Its
   length is not given by the paper or the survey, and the sheet leaves it blank.
-- **A piston motor** (:class:`pmcalc.control_volume.MotorModel`, :class:`pmcalc.rotary.RotaryMotorModel`) has no
+- **A piston motor** (:class:`pmcalc.control_volume.MotorModel`, :class:`pmcalc.control_volume.RotaryMotorModel`) has no
   maker: its rating is :func:`pmcalc.rating.rating` (the largest continuous differential pressure at which every
   strength check holds, at the design's 200 rpm over its 2000 psi exhaust). Its **flow range** is the flow its
   control volume draws at its 20 C rating across the speed range a drag bit is run at, :data:`SPEED_RANGE` (the
@@ -47,12 +47,12 @@ from . import design as design_mod
 from . import rating as rating_mod
 from .control_volume import MotorModel, SolverError
 from .control_volume import design as cv_design
+from .control_volume.rotary import RotaryMotorModel
 from .core.data import load_parameters
 from .core.quantities import arg
 from .core.units import Q_, sigfig
 from .pdm import PDM
 from .pdm import load as load_pdm
-from .rotary import RotaryMotorModel
 
 __all__ = ["MOTORS", "SPEED_RANGE", "SpecSheet", "chart_flows", "chart_pressures", "handbook_chart_data", "motor",
            "piston_point_si", "spec_sheet", "spec_sheets"]
@@ -72,7 +72,7 @@ TEMPERATURES = (Q_(20.0, "degC"), Q_(float(cv_design()["geothermal_temperature"]
 @cache
 def motor(name: str):
     """The model of the motor ``name`` (one of :data:`MOTORS`) at 20 C: a :class:`~pmcalc.pdm.PDM`, a
-    :class:`~pmcalc.control_volume.MotorModel` or a :class:`~pmcalc.rotary.RotaryMotorModel`."""
+    :class:`~pmcalc.control_volume.MotorModel` or a :class:`~pmcalc.control_volume.RotaryMotorModel`."""
     if name == MOTORS[0]:
         return load_pdm("288-56-3")
     if name == MOTORS[1]:

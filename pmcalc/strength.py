@@ -651,7 +651,8 @@ def rotary_checks(module, modules, differential_pressure, exhaust_pressure, peak
 def rotary_run_checks(model, run, supply_pressure, exhaust_pressure, *, temperature=None, safety_factor=None,
                       shaft_yield=None, contact: str = "elliptic") -> list[Check]:
     """The rotary motor's checks on a solved control-volume point (``model`` a
-    :class:`pmcalc.rotary.RotaryMotorModel`, ``run`` its :class:`~pmcalc.control_volume.Run`): :func:`rotary_checks`
+    :class:`pmcalc.control_volume.RotaryMotorModel`, ``run`` its :class:`~pmcalc.control_volume.Run`):
+    :func:`rotary_checks`
     at the run's peaks over the revolution, the ring's force, the rotor's torque and the chambers' largest pressure
     difference (the rotary piston's torque on the power screw), at ``temperature`` (default the model's)."""
     P_s = _pressure(supply_pressure, "supply_pressure")
@@ -667,7 +668,8 @@ def rotary_run_checks(model, run, supply_pressure, exhaust_pressure, *, temperat
 
 def run_checks(model, run, supply_pressure, exhaust_pressure, **options) -> list[Check]:
     """The checks of either piston motor on a control-volume run: :func:`axial_checks` for a
-    :class:`pmcalc.control_volume.MotorModel`, :func:`rotary_run_checks` for a :class:`pmcalc.rotary.RotaryMotorModel`
+    :class:`pmcalc.control_volume.MotorModel`, :func:`rotary_run_checks` for a
+    :class:`pmcalc.control_volume.RotaryMotorModel`
     (told apart by its ``rotary`` module)."""
     fn = rotary_run_checks if hasattr(model, "rotary") else axial_checks
     return fn(model, run, supply_pressure, exhaust_pressure, **options)

@@ -30,9 +30,9 @@ from . import design as design_mod
 from . import rating as rating_mod
 from .control_volume import MotorModel
 from .control_volume import design as cv_design
+from .control_volume.rotary import RotaryMotorModel
 from .core.units import Q_, sigfig
 from .requirements import largest_bit_si
-from .rotary import RotaryMotorModel
 from .uncertainty import Range
 
 __all__ = ["BAND_PARAMETERS", "BAND_SAMPLES", "CLAIM2_FLOW", "CLAIMS", "DESIGNS", "Judged", "RATING_SHARE", "Verdict",

@@ -6,7 +6,7 @@ import pytest
 
 from pmcalc import Q_, comparison
 from pmcalc.control_volume import MotorModel
-from pmcalc.rotary import RotaryMotorModel
+from pmcalc.control_volume.rotary import RotaryMotorModel
 
 PE = Q_(2000, "psi")
 

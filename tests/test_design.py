@@ -89,7 +89,8 @@ def test_bad_input_names_the_parameter():
 
 
 def test_the_rotary_family():
-    from pmcalc.rotary import RotaryModule, RotaryMotorModel
+    from pmcalc.control_volume.rotary import RotaryMotorModel
+    from pmcalc.rotary import RotaryModule
     req = design.requirement(Q_(4.75, "in"), "sierra_white", Q_(0.1, "in/rev"), Q_(150, "rpm"), Q_(20, "degC"))
     x = {"harmonics": 3, "blade_length": Q_(2, "in").to("m").m, "differential_pressure": Q_(600, "psi").to("Pa").m}
     d = design.evaluate_rotary(x, req)

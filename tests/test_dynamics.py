@@ -14,13 +14,13 @@ import pytest
 from pmcalc import Q_, requirements
 from pmcalc import drillstring as ds
 from pmcalc.control_volume import MotorModel
+from pmcalc.control_volume.rotary import RotaryMotorModel
 from pmcalc.core.units import sigfig
 from pmcalc.dynamics import TableRangeWarning, Wall, describe, drill, drill_si, kernel, motor, motors, studies
 from pmcalc.dynamics.simulate import Bit, bit, pipe_loss_coefficients, pipe_reynolds, stall_hold, wall_friction_si
 from pmcalc.equations import bit_rock
 from pmcalc.pdm import load
 from pmcalc.rating import rating
-from pmcalc.rotary import RotaryMotorModel
 
 PSI = 6894.757293168361
 RPM = 2 * math.pi / 60
@@ -540,3 +540,14 @@ def test_bad_input_names_the_parameter():
     with pytest.raises(ValueError, match="dt = 0.005 s is outside the valid range"):
         drill(None, weight_on_bit=Q_(1, "klbf"), surface_speed=Q_(30, "rpm"), duration=Q_(1, "s"), dt=Q_(5e-3, "s"))
     assert isinstance(bit(), Bit)
+
+
+def test_the_cell_search_from_a_hint_is_the_search():
+    # the kernel keeps the last step's table cells and searches from them: the same cell and fraction whatever the
+    # hint, inside the grid, on its points and beyond its ends
+    grid = motor("axial motor, 3 modules").dp
+    xs = np.concatenate([np.linspace(-1e5, grid[-1] * 1.1, 301), grid])
+    for x in xs:
+        want = kernel._index(grid, x)
+        for hint in range(grid.size - 1):
+            assert kernel._index_near(grid, x, hint) == want

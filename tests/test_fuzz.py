@@ -60,7 +60,8 @@ EXCLUDED: dict[str, str] = {
     "control_volume.StudyRow": "a study's result record", "control_volume.angle_map": _SLOW,
     "control_volume.convergence": _SLOW, "control_volume.gap_study": _SLOW, "control_volume.operating_map": _SLOW,
     "control_volume.valve_study": _SLOW, "control_volume.recommended_valves": "needs a valve_study: " + _SLOW,
-    "rotary.RotarySI": "an SI record built by RotaryMotorModel.si (fuzzed through simulate)",
+    "control_volume.ChamberDrive": "a Protocol (what a drive provides, not a callable): tests/test_third_motor.py",
+    "control_volume.DriveMotor": "a motor of any drive: solved with a toy drive in tests/test_third_motor.py",
     "rotary.Block": "a block-diagram record built by RotaryModule.speed_chain/torque_chain (fuzzed)",
     "rotary.MotorStats": "motor_stats' result record (fuzzed through it)",
     "comparison.FluidRow": "fluid_comparison's result record", "comparison.fluid_comparison": _SLOW,
@@ -92,7 +93,7 @@ EXCLUDED: dict[str, str] = {
     "axial_module.design": "reads the data file (no inputs)", "axial_module.PhasingRow": "phasing_study's record",
     "axial_module.StartUp": "Motor.start_up's record (fuzzed)", "axial_module.TorqueStats": "a stats record (fuzzed)",
     "axial_module.law_study": "loops over stats (fuzzed); no inputs of its own",
-    "rotary.design": "reads the data file (no inputs)", "rotary.cv_design": "reads the data file (no inputs)",
+    "rotary.design": "reads the data file (no inputs)",
     "cam_design.PreferredRatio": "preferred_ratio's record (fuzzed)", "cam_design.RatioSweep": "ratio_sweep's "
     "record (fuzzed)",
     "housing.Entry": "a table row record", "housing.HousingComparison": "housing_comparison's record",
@@ -679,9 +680,9 @@ def test_rotary_inside(m, modules, p, n, theta, flow):
 
 @few(2)
 @given(q(100, 300, "rpm"), q(200, 1500, "psi"))
-@covers("rotary.RotaryMotorModel")
+@covers("control_volume.RotaryMotorModel")
 def test_rotary_simulate(n, dpm):
-    model = rotary.RotaryMotorModel.from_data()
+    model = cv.RotaryMotorModel.from_data()
     pe = Q_(2000, "psi")
     run = model.simulate(n, pe + dpm, pe, rtol=1e-5, periodic_tol=1e-4, points=361, warn=False)
     check_run(run, (pe + dpm).m, pe.m)

@@ -8,9 +8,9 @@ import pytest
 
 from pmcalc import Q_, strength
 from pmcalc.control_volume import MotorModel
+from pmcalc.control_volume.rotary import RotaryMotorModel
 from pmcalc.pdm import load
 from pmcalc.rating import Rating, rating
-from pmcalc.rotary import RotaryMotorModel
 
 EXHAUST = Q_(2000, "psi")
 

@@ -7,8 +7,9 @@ import pytest
 
 from pmcalc import Q_
 from pmcalc.control_volume import Gap, MotorModel, operating_map
+from pmcalc.control_volume.rotary import RotaryMotorModel
 from pmcalc.fluid import DrillingMud, bingham_slot_flow_si, mud
-from pmcalc.rotary import RotaryModule, RotaryMotorModel
+from pmcalc.rotary import RotaryModule
 
 N, PS, PE = Q_(200, "rpm"), Q_(2600, "psi"), Q_(2000, "psi")
 

@@ -11,8 +11,9 @@ import numpy as np
 import pytest
 
 from pmcalc import Q_, sensitivity, strength
+from pmcalc.control_volume.rotary import RotaryMotorModel
 from pmcalc.core.data import data_dir
-from pmcalc.rotary import RotaryModule, RotaryMotorModel
+from pmcalc.rotary import RotaryModule
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -10,8 +10,8 @@ from pmcalc.axial_module import AxialModule
 from pmcalc.control_volume import MotorModel
 from pmcalc.control_volume.drive import ChamberDrive
 from pmcalc.control_volume.model import DriveMotor
+from pmcalc.control_volume.rotary import RotaryMotorModel
 from pmcalc.kinematics import cam as cam_law
-from pmcalc.rotary import RotaryMotorModel
 
 
 class OnePiston:

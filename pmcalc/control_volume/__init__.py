@@ -7,7 +7,8 @@ the physics.
   and geometry from the module, one source of the bore) and a third drive's (:class:`~.model.DriveMotor`), the
   operating point (water from IAPWS), and the right-hand side of eq. (24) with its Jacobian;
 - :mod:`.rotary`: the rotary module's drive and chambers (:class:`~.rotary.RotaryDrive`,
-  :class:`~.rotary.RotaryChambers`), built by :class:`pmcalc.rotary.RotaryMotorModel`;
+  :class:`~.rotary.RotaryChambers`) and its motor (:class:`~.rotary.RotaryMotorModel`, built from chapter 6's
+  module of :mod:`pmcalc.rotary`);
 - :mod:`.ports`: the rotary valves' timing (one object for arrays, the solver and the quadrature);
 - :mod:`.gaps`: leakage past the piston and along the gland, laminar to turbulent, with the piston's drag;
 - :mod:`.stiffness`: the chamber's effective bulk modulus at its own pressure: liquid (Murnaghan), free gas
@@ -20,15 +21,18 @@ Identical modules on one rotor at constant speed, phased by beta / modules and f
 exhaust, are phase-shifted copies of one module: the model solves one module and shifts it.
 """
 
+from .drive import ChamberDrive
 from .gaps import Gap
-from .model import ChamberMotor, MotorModel, MotorSI, OperatingPoint, design
+from .model import ChamberMotor, DriveMotor, MotorModel, MotorSI, OperatingPoint, design
 from .ports import PortTiming
 from .results import CAVITY_FLAG, Run, ValidityWarning, evaluate, instantaneous_si
+from .rotary import RotaryMotorModel
 from .solver import SmallRadau, SolverError
 from .stiffness import ChamberFluid, liner_stiffness_si
 from .studies import StudyRow, angle_map, convergence, gap_study, operating_map, recommended_valves, valve_study
 
-__all__ = ["CAVITY_FLAG", "ChamberFluid", "ChamberMotor", "Gap", "MotorModel", "MotorSI", "OperatingPoint",
-           "PortTiming", "Run", "SmallRadau", "SolverError", "StudyRow", "angle_map", "convergence", "design",
+__all__ = ["CAVITY_FLAG", "ChamberDrive", "ChamberFluid", "ChamberMotor", "DriveMotor", "Gap", "MotorModel",
+           "MotorSI", "OperatingPoint", "PortTiming", "RotaryMotorModel", "Run", "SmallRadau", "SolverError",
+           "StudyRow", "angle_map", "convergence", "design",
            "evaluate", "gap_study", "instantaneous_si", "liner_stiffness_si", "operating_map", "recommended_valves",
            "valve_study", "ValidityWarning"]

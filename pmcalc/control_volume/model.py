@@ -150,7 +150,7 @@ MODULE_KEYS = ("law", "stroke", "cam_radius", "harmonics", "piston_mass", "frict
 class ChamberMotor:
     """The periodic solve of a motor of identical double-acting modules, written once for any chamber drive: the
     axial module's piston (:class:`MotorModel`), the rotary module's blades
-    (:class:`pmcalc.rotary.RotaryMotorModel`), a third drive (:class:`DriveMotor`).
+    (:class:`pmcalc.control_volume.RotaryMotorModel`), a third drive (:class:`DriveMotor`).
 
     Each module has two lumped chambers, A (it grows while the cam rises) and B, of volumes V_0 + A z and
     V_0 + A (S - z): z the cam follower's travel, A the drive's swept area. A motor gives (a frozen dataclass's

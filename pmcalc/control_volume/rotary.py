@@ -8,28 +8,30 @@ per unit of the ring's travel z (the rotary piston turns z / (r_ps tan lambda)),
 harmonic drive through the power screw, the two thrust bearings and the ring's spline.
 
 :class:`RotaryChambers` is the motor's control volume (its SI design values, its drive, its gaps and their drag,
-its inertia); :class:`pmcalc.rotary.RotaryMotorModel` builds it from chapter 6's module (the block diagram's
+its inertia); :class:`pmcalc.control_volume.RotaryMotorModel` builds it from chapter 6's module (the block diagram's
 :class:`pmcalc.rotary.RotaryModule`) with the ports and the end clearance the stroke leaves room for.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, fields, replace
 from functools import cache, cached_property
 
 import numpy as np
 import pint
 
 from ..core.data import Parameter, load_parameters
-from ..core.quantities import arg, number
+from ..core.quantities import arg, count, number, speed
 from ..core.quantities import friction as friction_coefficient
 from ..core.units import Q_, sigfig
 from ..equations import relation
 from ..equations.axial import displacement_relation
 from ..kinematics import CamLaw
+from ..rotary import RotaryModule, design
+from . import design as axial_cv_design
 from .gaps import Gap
-from .model import SHARED_SI_KEYS, ChamberMotor, ChamberSI, shared_si
+from .model import SHARED_SI_KEYS, ChamberMotor, ChamberSI, power_fluid, shared_si
 from .stiffness import liner_stiffness_si
 
 
@@ -112,7 +114,7 @@ class RotaryDrive:
 
 class RotaryChambers(ChamberMotor):
     """The control volume of ``modules`` rotary piston modules with rotary valves (chapter 9), for a motor (a frozen
-    dataclass, :class:`pmcalc.rotary.RotaryMotorModel`) that gives the rotary module ``rotary``
+    dataclass, :class:`pmcalc.control_volume.RotaryMotorModel`) that gives the rotary module ``rotary``
     (:class:`pmcalc.rotary.RotaryModule`: its block diagram, at the stroke the ports leave), its ``port_area`` and
     ``dead_volume``, and the design values of :data:`OWN_KEYS` and :data:`SHARED_KEYS` and ``housing_diameter``
     by name.
@@ -245,3 +247,236 @@ class RotaryChambers(ChamberMotor):
         proportional to the stroke."""
         s = self.rotary.parameters_si
         return self.displacement * (self.rotary.stroke_limit_si / s["alpha"])
+
+
+#: The rotary module's values a rotary motor takes (``data/rotary_module.toml``): the fields of
+#: :class:`RotaryModule` but the stroke and the lead angle, which the motor derives unless given.
+MODULE_FIELDS = ("harmonics", "blades", "friction", "screw_friction", "inner_radius", "outer_radius", "blade_length",
+                 "blade_thickness", "vane_thickness", "screw_radius", "cam_radius", "ring_mass", "law")
+#: The dimensionless design values, kept as floats.
+_PLAIN = ("friction", "screw_friction", "pressure_angle_tangent", "thrust_bearing_friction", "spline_friction",
+          "discharge_coefficient", "free_gas", "gas_exponent", "liner_poisson")
+
+
+@dataclass(frozen=True)
+class RotaryMotorModel(RotaryChambers):
+    """A motor of ``modules`` rotary piston modules with rotary valves: the control volume of chapter 6's module.
+
+    The n_b blades of a module and the n_b vanes between them make 2 n_b chambers, alternately A (growing while
+    the ring rises) and B; by symmetry the n_b chambers of a kind hold one pressure, so a module is two lumped
+    chambers, as the axial module is, whose volume per unit of the ring's travel z is
+    A_vol = n_b A_b r_b / (r_ps tan lambda) (the rotary piston turns z / (r_ps tan lambda)). It is solved by the
+    same parts as the axial motor (:class:`pmcalc.control_volume.ChamberMotor`: the ports and their timing, the
+    gap law in every regime, the chamber's stiffness with cavitation, the periodic solve, the quadratures); its
+    drive (``module``, a :class:`pmcalc.control_volume.rotary.RotaryDrive`) is the axial piston's sibling.
+
+    What the block diagram leaves out, here in (:class:`pmcalc.control_volume.rotary.RotaryChambers`):
+
+    - an **end clearance** and **real ports**: each chamber's port is a slot in the end plate beside its vane,
+      sized for ``port_drop`` at the design flow's peak, which the blade must not cover at the end of its
+      stroke: the stroke is the packing limit less twice (end clearance + the port's arc), the dead volume what
+      is left at the stroke's end plus the port's passage;
+    - **leakage** past the blades' tips and sides (``"blade"``), the vanes' tips on the hub (``"hub"``), both
+      with the walls' drag, and from the chambers across the hub's end faces to the rotor's bore (``"gland"``);
+    - the **rotary piston's inertia** (its hub, blades and screw sleeve), reflected to the ring;
+    - the friction of the **power screw**, of the **two thrust bearings** that carry the ring's force on the
+      rotary piston, and of the ring's **anti-rotation spline**, and the harmonic drive's (eqs. 12-15).
+
+    The fields are the design values of ``data/rotary_module.toml`` (the module), ``data/rotary_control_volume.toml``
+    (what the block diagram leaves out) and the valves', orifice's and fluid's of ``data/control_volume.toml``;
+    ``stroke``, ``lead_angle`` and ``port_area`` are derived unless given. Build with :meth:`from_data`, change
+    with :meth:`with_` (``dataclasses.replace``: the stroke, the ports and the dead volume follow the geometry).
+    ``rotary`` is the rotary module (its block diagram, at the stroke the ports leave); ``module`` the drive as the
+    solve sees it.
+
+    >>> from pmcalc import Q_
+    >>> m = RotaryMotorModel.from_data()
+    >>> m.modules, m.rotary.chambers, round(m.displacement.to("in**3/turn").m, 2)
+    (2, 6, 54.01)
+    >>> run = m.simulate(Q_(200, "rpm"), Q_(2600, "psi"), Q_(2000, "psi"))
+    >>> round(run.mean_torque.to("ft*lbf").m), round(run.torque.min().to("ft*lbf").m), run.regime
+    (270, 205, 'motor')
+    """
+
+    # the rotary module (data/rotary_module.toml)
+    harmonics: int
+    blades: int
+    friction: float
+    screw_friction: float
+    inner_radius: pint.Quantity
+    outer_radius: pint.Quantity
+    blade_length: pint.Quantity
+    blade_thickness: pint.Quantity
+    vane_thickness: pint.Quantity
+    screw_radius: pint.Quantity
+    cam_radius: pint.Quantity
+    ring_mass: pint.Quantity
+    law: str
+    pressure_angle_tangent: float  # the design's maximum pressure angle, which the lead angle keeps
+    housing_diameter: pint.Quantity
+    # what the block diagram leaves out (data/rotary_control_volume.toml)
+    end_clearance: pint.Quantity
+    port_drop: pint.Quantity  # the ports' drop at the design speed's peak flow: their size
+    design_speed: pint.Quantity
+    port_land: pint.Quantity
+    port_passage_length: pint.Quantity
+    blade_clearance: pint.Quantity
+    hub_clearance: pint.Quantity
+    face_land: pint.Quantity
+    hub_bore_radius: pint.Quantity
+    screw_sleeve_length: pint.Quantity
+    steel_density: pint.Quantity
+    thrust_bearing_friction: float
+    thrust_bearing_radius: pint.Quantity
+    spline_friction: float
+    spline_radius: pint.Quantity
+    # shared with the axial motor (data/control_volume.toml)
+    port_ramp: pint.Quantity
+    valve_advance: pint.Quantity
+    valve_overlap: pint.Quantity
+    discharge_coefficient: float
+    orifice_transition: pint.Quantity
+    temperature: pint.Quantity
+    free_gas: float
+    gas_exponent: float
+    liner_modulus: pint.Quantity
+    liner_poisson: float
+    modules: int
+    #: The blades' stroke: None for what the packing limit, the end clearance and the ports leave.
+    stroke: pint.Quantity | None = None
+    #: The power screw's lead angle: None for the one that keeps the design's maximum pressure angle.
+    lead_angle: pint.Quantity | None = None
+    #: The ports' open area (all of a module's chambers of a kind): None for the one sized for ``port_drop``;
+    #: :attr:`port_area` is the area either way.
+    given_port_area: pint.Quantity | None = None
+    compression: str = "isentropic"
+    gap_law: str = "regimes"
+    fluid: object = "water"
+
+    def __post_init__(self):
+        self.check_timing()  # builds the module, its stroke and ports: their errors raise here
+
+    # -- construction -------------------------------------------------------------------------------------------
+    @staticmethod
+    def _normalised(values: dict) -> dict:
+        """Keywords as fields: ``port_area`` the given area, the dimensionless values floats, the counts ints, the
+        fluid a fluid."""
+        out = dict(values)
+        if "port_area" in out:
+            out["given_port_area"] = out.pop("port_area")
+        for key in _PLAIN:
+            if key in out:
+                out[key] = plain(out[key])
+        for key in ("harmonics", "blades", "modules"):
+            if key in out:
+                out[key] = count(out[key].m if isinstance(out[key], pint.Quantity) else out[key], key)
+        if "fluid" in out:
+            out["fluid"] = power_fluid(out["fluid"])
+        return out
+
+    @classmethod
+    def from_data(cls, modules=None, **overrides) -> RotaryMotorModel:
+        """The two-module motor of the data files; keywords override a design value of
+        ``data/rotary_module.toml`` (``harmonics``, ``blades``, ``blade_length``, ``friction``, ...),
+        ``data/rotary_control_volume.toml`` (``end_clearance``, ``port_drop``, ``blade_clearance``, ...), the
+        shared ones of ``data/control_volume.toml`` (``temperature``, ``port_ramp``, ...), or ``stroke``,
+        ``lead_angle``, ``port_area`` (instead of the ones derived), ``fluid`` (``"water"``, a mud's name or a
+        :class:`pmcalc.fluid.DrillingMud`), ``compression``, ``gap_law``."""
+        names = {f.name for f in fields(cls)} - {"given_port_area"} | {"port_area"}
+        unknown = set(overrides) - names
+        if unknown:
+            raise TypeError(f"no design value {sorted(unknown)}; known: {sorted(names)}")
+        d, own, shared = design(), cv_design(), axial_cv_design()
+        values = {k: d[k].value for k in (*MODULE_FIELDS, "pressure_angle_tangent", "housing_diameter")}
+        values.update({k: own[k].value for k in OWN_KEYS})
+        values.update({k: shared[k].value for k in SHARED_KEYS})
+        values.update(overrides)
+        values["modules"] = own["modules"].value if modules is None else modules
+        return cls(**cls._normalised(values))
+
+    def with_(self, **changes) -> RotaryMotorModel:
+        """A copy with some design values changed (``dataclasses.replace``; ``port_area`` is the given area): the
+        stroke, the ports and the dead volume follow the geometry unless given."""
+        return replace(self, **self._normalised(changes))
+
+    @property
+    def values(self) -> tuple:
+        """(name, value) of the design values of the control volume's and the shared data files, the modules and a
+        given port area."""
+        names = (*OWN_KEYS, *SHARED_KEYS, "modules") + (() if self.given_port_area is None else ("port_area",))
+        return tuple(sorted((k, self.value(k)) for k in names))
+
+    def value(self, name: str):
+        """A design value of the motor (after the overrides): ``value("end_clearance")``, ..."""
+        if name == "port_area":
+            return self.port_area
+        if name not in {f.name for f in fields(self)}:
+            raise KeyError(f"no design value {name!r}; known: {sorted(f.name for f in fields(self))}")
+        return getattr(self, name)
+
+    # -- the geometry the ports leave -------------------------------------------------------------------------------
+    @cached_property
+    def _layout(self) -> tuple:
+        """(the rotary module at the stroke left, the ports' area (m**2), the dead volume (m**3)). The ports: each
+        chamber's slot in the end plate, sized for port_drop at the peak of the flow a module draws at the design
+        speed (water at 20 C, 998.2 kg/m**3: sized once, not per fluid). That flow is the stroke's, and the stroke is
+        what the ports and the end clearance leave: alpha = alpha_max - 2 (delta + c alpha), with the port's arc
+        c alpha, solved in closed form."""
+        module_over = {k: getattr(self, k) for k in MODULE_FIELDS}
+        module_over["pressure_angle_tangent"] = Q_(self.pressure_angle_tangent, "dimensionless")
+        if self.lead_angle is not None:
+            module_over["lead_angle"] = self.lead_angle
+        probe = RotaryModule.from_data(**module_over)
+        si = probe.parameters_si
+        r_1, r_2, n_b = si["r_1"], si["r_2"], probe.blades
+        span = r_2 - r_1 - 2 * float(arg(self.port_land, "port_land", "L_l", high=(r_2 - r_1) / 2))
+        C_d = self.discharge_coefficient
+        r_mid = 0.5 * (r_1 + r_2)
+        end = float(arg(self.end_clearance, "end_clearance", "L_l", low=0.0, low_inclusive=True)) / r_1
+        th = np.linspace(0.0, 2 * math.pi / probe.harmonics, 4000, endpoint=False)  # a uniform periodic grid
+        v = np.abs(probe.cam.velocity_si(th))
+        peak_over_mean = float(v.max() / v.mean())
+        drop = float(arg(self.port_drop, "port_drop", "Delta_p_m"))
+        omega = float(speed(self.design_speed, "design_speed"))
+        # the module's displacement per radian of stroke, and the port area per radian of stroke
+        d_alpha = 2 * probe.harmonics * n_b * si["L_b"] * (r_2**2 - r_1**2) / 2
+        area_per_alpha = d_alpha * omega / (2 * math.pi) * peak_over_mean / (C_d * math.sqrt(2 * drop / 998.2))
+        if self.given_port_area is not None:
+            A_total = float(arg(self.given_port_area, "port_area", "A_max"))
+            port_arc = A_total / n_b / (span * r_mid)
+            alpha = probe.stroke_limit_si - 2 * (end + port_arc)
+        else:
+            c = area_per_alpha / (n_b * span * r_mid)
+            alpha = (probe.stroke_limit_si - 2 * end) / (1 + 2 * c)
+            A_total = area_per_alpha * alpha
+            port_arc = c * alpha
+        lost = 2 * (end + port_arc)
+        if self.stroke is not None:
+            alpha = float(arg(self.stroke, "stroke", "alpha"))
+        if alpha <= 0 or alpha + lost > probe.stroke_limit_si * (1 + 1e-9):
+            raise ValueError(
+                f"no stroke is left: the blades' packing limit {sigfig(math.degrees(probe.stroke_limit_si))} deg "
+                f"less twice the end clearance ({sigfig(math.degrees(end))} deg) and the port's arc "
+                f"({sigfig(math.degrees(port_arc))} deg for {sigfig(Q_(A_total / n_b, 'm**2').to('in**2').m)} in^2 "
+                f"a chamber) leaves {sigfig(math.degrees(probe.stroke_limit_si - lost))} deg; the valid range of "
+                "the stroke is (0, that]: fewer blades, a larger port_drop or a smaller end_clearance")
+        module = RotaryModule.from_data(**{**module_over, "stroke": Q_(alpha, "rad").to("deg")})
+        L_b = module.parameters_si["L_b"]
+        passage = float(arg(self.port_passage_length, "port_passage_length", "L_l"))
+        V_0 = n_b * (0.5 * (end + port_arc) * (r_2**2 - r_1**2) * L_b + A_total / n_b * passage)
+        return module, A_total, V_0
+
+    @cached_property
+    def rotary(self) -> RotaryModule:
+        """The rotary module at the stroke the ports and the end clearance leave (or the one given)."""
+        return self._layout[0]
+
+    @cached_property
+    def port_area(self) -> pint.Quantity:
+        """The ports' open area (in**2): the one sized for ``port_drop``, or the one given."""
+        return Q_(self._layout[1], "m**2").to("in**2")
+
+    @cached_property
+    def dead_volume(self) -> pint.Quantity:
+        """A chamber's volume at the end of its stroke with its port's passage (in**3)."""
+        return Q_(self._layout[2], "m**3").to("in**3")

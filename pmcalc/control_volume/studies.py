@@ -50,7 +50,7 @@ def operating_map(model: ChamberMotor, rotary_speeds, supply_pressures, exhaust_
     the largest cavity fraction, the gaps' largest Reynolds numbers, the ports' jet Mach number and their least
     cavitation number (what decides the laws: ``piston_reynolds`` is the largest of the gaps across the piston,
     the rotary module's blades and hub); and the grid. ``model`` is any :class:`.model.ChamberMotor`: the axial
-    :class:`MotorModel` or the rotary :class:`pmcalc.rotary.RotaryMotorModel`.
+    :class:`MotorModel` or the rotary :class:`pmcalc.control_volume.RotaryMotorModel`.
     ``progress`` shows a text progress line: by default when the output is a terminal (an interactive sweep),
     never in the book build or a test; ``progress=True`` asks for it in a notebook. The solver
     tolerance is ``rtol``, the periodicity's ``max(1e-6, 10 rtol)``. The default 1e-5 keeps the means within

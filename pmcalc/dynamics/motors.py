@@ -9,7 +9,8 @@ reaction torque acts on the housing.
   design, :func:`pmcalc.design.report_design`) and the rotary pair (two of chapter 9's rotary modules
   phased on one rotor: its ports, end clearance, leakage, the rotary piston's inertia and the friction of its
   screw, thrust bearings and spline): each one's control-volume model (:class:`pmcalc.control_volume.MotorModel`,
-  :class:`pmcalc.rotary.RotaryMotorModel`, both a :class:`pmcalc.control_volume.ChamberMotor`) solved once at each
+  :class:`pmcalc.control_volume.RotaryMotorModel`, both a :class:`pmcalc.control_volume.ChamberMotor`) solved once at
+  each
   (omega, dp) of the grid (:func:`pmcalc.control_volume.angle_map`), its torque and supply flow at every rotor
   angle (:func:`chamber_table`). The table is quasi-steady in speed: each point is the periodic state at a
   constant speed, good while the speed changes little over the time the chambers take to fill (the simulation
@@ -51,11 +52,11 @@ from .. import design as design_mod
 from .. import pdm as pdm_models
 from ..control_volume import ChamberMotor, MotorModel, angle_map
 from ..control_volume import design as cv_design
+from ..control_volume.rotary import RotaryMotorModel
 from ..core.data import Parameter, load_parameters
 from ..core.quantities import arg
 from ..core.units import Q_, sigfig
 from ..rating import Rating, rating
-from ..rotary import RotaryMotorModel
 
 __all__ = ["MOTORS", "PISTON_MOTORS", "MotorTable", "chamber_table", "design", "ideal_table", "moineau_order", "motor",
            "pdm_ripple", "pdm_table", "report_design_name", "table_name"]
@@ -264,7 +265,7 @@ def table_name(model: ChamberMotor) -> str:
 def chamber_table(model: ChamberMotor, rotor_inertia: float, speeds, pressures, *, points: int = 361,
                   executor=None, rated: Rating | None = None, name: str | None = None) -> MotorTable:
     """A piston motor of the control-volume model, the axial :class:`~pmcalc.control_volume.MotorModel` or the
-    rotary :class:`~pmcalc.rotary.RotaryMotorModel`, tabulated by :func:`pmcalc.control_volume.angle_map` at the
+    rotary :class:`~pmcalc.control_volume.RotaryMotorModel`, tabulated by :func:`pmcalc.control_volume.angle_map` at the
     positive ``speeds`` (rad/s, rising) and ``pressures`` (differential, Pa, rising, positive) over the design's
     exhaust pressure, at the model's temperature; the rows at omega = 0 and dp = 0 are added as the module
     docstring says. Its relief pressure is its rating there (``rated``, else :func:`pmcalc.rating.rating` of the
