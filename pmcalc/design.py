@@ -47,6 +47,7 @@ from .strength import axial_checks, rotary_run_checks
 
 __all__ = ["Design", "REPORT_CASE", "ROTARY_VARIABLES", "ReportDesign", "Requirement", "VARIABLES", "data_variables",
            "design", "evaluate", "evaluate_rotary", "module_length_si", "record_variables", "report_design",
+           "report_design_record",
            "report_requirement", "requirement", "synthesize"]
 
 #: The search's variables and their bounds (SI: m, m^2, rad; harmonics an integer; dp in Pa).
@@ -361,6 +362,18 @@ def record_variables(record: dict) -> dict:
             "differential_pressure": Q_(record["differential_pressure_psi"], "psi").to("Pa").m,
             "ball_diameter": Q_(record["ball_diameter_in"], "in").to("m").m,
             "rotor_diameter": Q_(record["rotor_diameter_in"], "in").to("m").m}
+
+
+def report_design_record(chosen: ReportDesign | None = None) -> dict:
+    """The report's design as ``data/report_design.json`` keeps it (``tools/report_design.py``): its modules and
+    the overrides of ``MotorModel.from_data`` in the units of :data:`pmcalc.core.data.REPORT_DESIGN_UNITS`."""
+    from .core.data import REPORT_DESIGN_UNITS
+
+    chosen = report_design() if chosen is None else chosen
+    x = chosen.variables
+    out = {"modules": int(chosen.model.modules), "harmonics": int(round(x["harmonics"]))}
+    out.update({k: float(x[k]) for k in REPORT_DESIGN_UNITS})  # the variables are SI, as the file is
+    return out
 
 
 def report_requirement(temperature) -> Requirement:

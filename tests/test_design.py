@@ -162,3 +162,16 @@ def test_a_requirement_reads_in_oilfield_units():
     assert r.required_torque.m == pytest.approx(Q_(r.torque, "N*m").to("ft*lbf").m, rel=1e-15)
     assert repr(r) == ("Requirement(3.875 in bit, rock 21.76 ksi, 0.05 in/rev, 200 rpm, 20 °C, margin 1.2: "
                        "204.2 ft·lbf)")
+
+
+def test_the_report_design_file_is_the_synthesis_choice():
+    # data/report_design.json (which the drilling dynamics build the motor from, below the synthesis) is what
+    # pmcalc.design chooses today: stale after a new synthesis until tools/report_design.py is run
+    import json
+
+    from pmcalc.core.data import data_dir, report_design_overrides
+
+    stored = json.loads((data_dir() / "report_design.json").read_text())["design"]
+    assert stored == design.report_design_record(), "data/report_design.json is stale: run tools/report_design.py"
+    chosen = design.report_design().model
+    assert MotorModel.from_data(temperature=chosen.temperature, **report_design_overrides()) == chosen

@@ -376,3 +376,25 @@ def fingerprint(*names: str) -> str:
         h.update(name.encode())
         h.update(json.dumps(content, sort_keys=True, default=str).encode())
     return h.hexdigest()[:16]
+
+
+#: The report's design as ``data/report_design.json`` records it: each field's unit (the overrides of
+#: ``MotorModel.from_data``, in SI as the synthesis' variables are, so that the motor built from the file is the
+#: synthesis' to the bit), written by ``tools/report_design.py`` from :func:`pmcalc.design.report_design`.
+REPORT_DESIGN_UNITS = {"stroke": "m", "cam_radius": "m", "clearance": "m", "port_area": "m**2", "valve_advance": "rad",
+                       "ball_diameter": "m", "rotor_diameter": "m"}
+
+
+def report_design_overrides() -> dict:
+    """The report's design (the synthesis' choice, :func:`pmcalc.design.report_design`) as the overrides of the
+    axial ``MotorModel.from_data``: modules and harmonics as integers, the rest as quantities. Read from
+    ``data/report_design.json``, which a test holds to what :mod:`pmcalc.design` chooses, so that a model layer
+    (the drilling dynamics) builds the motor without the synthesis above it."""
+    import json
+
+    from .units import Q_
+
+    record = json.loads(_path("report_design.json").read_text(encoding="utf-8"))["design"]
+    out = {"modules": int(record["modules"]), "harmonics": int(record["harmonics"])}
+    out.update({k: Q_(float(record[k]), unit) for k, unit in REPORT_DESIGN_UNITS.items()})
+    return out

@@ -48,12 +48,11 @@ from functools import cache
 
 import numpy as np
 
-from .. import design as design_mod
 from .. import pdm as pdm_models
 from ..control_volume import ChamberMotor, MotorModel, angle_map
 from ..control_volume import design as cv_design
 from ..control_volume.rotary import RotaryMotorModel
-from ..core.data import Parameter, load_parameters
+from ..core.data import Parameter, load_parameters, report_design_overrides
 from ..core.quantities import arg
 from ..core.units import Q_, sigfig
 from ..rating import Rating, rating
@@ -351,7 +350,8 @@ def _motor(name: str, executor, temperature: float) -> MotorTable:
     T = Q_(temperature, "degC")
     speeds, pressures = np.array(CHAMBER_SPEEDS_RPM) * RPM, np.array(CHAMBER_PRESSURES_PSI) * PSI
     if name == "report's design":  # an axial motor: its rotor's inertia scaled by its modules, as the data say
-        model = design_mod.report_design().model.with_(temperature=T)
+        # from data/report_design.json, which a test holds to pmcalc.design's choice (the synthesis sits above)
+        model = MotorModel.from_data(temperature=T, **report_design_overrides())
         return chamber_table(model, _si("rotor_inertia_axial", "kg*m**2") * model.modules / 3, speeds, pressures,
                              executor=executor, name=report_design_name(model))
     inertia = _si(f"rotor_inertia_{name.split(',')[0].split()[0].lower()}", "kg*m**2")
