@@ -44,7 +44,7 @@ from scipy import integrate
 
 from . import forces
 from .core.data import Parameter, load_parameters, with_overrides
-from .core.quantities import angle, arg, count, result, speed
+from .core.quantities import angle, arg, count, result, speed, twin
 from .core.quantities import friction as friction_coefficient
 from .core.units import Q_, sigfig
 from .equations import relation
@@ -71,6 +71,11 @@ def grid_si(points: int = GRID):
 
 def _mu(friction):
     return None if friction is None else float(friction_coefficient(friction))
+
+
+def _friction_arg(value, name="friction"):
+    """float or None: the friction coefficient at the cam (None: the module's own)"""
+    return _mu(value)
 
 
 @dataclass(frozen=True)
@@ -219,9 +224,9 @@ class AxialModule:
         """Ideal displacement per revolution, D = 2 m A_p S (in**3/rev)."""
         return result(self.displacement_si, "D_p")
 
+    @twin("ideal_mean_torque_si", "T_bar", differential_pressure="Delta_p_m")
     def ideal_mean_torque(self, differential_pressure):
         """dp D / (2 pi): the mean torque without friction or inertia (ft*lbf)."""
-        return result(self.ideal_mean_torque_si(differential_pressure_si(differential_pressure)), "T_bar")
 
     def pressure_force(self, differential_pressure):
         """dp A_p: the pressure force on a land (lbf)."""
@@ -231,22 +236,19 @@ class AxialModule:
         """D N: the flow the module swallows at a speed, without leakage (gpm)."""
         return (self.displacement * Q_(float(speed(rotary_speed)), "rad/s")).to("gpm")
 
+    @twin("axial_force_si", "F_A", theta=angle, differential_pressure="Delta_p_m", rotary_speed=speed)
     def axial_force(self, theta, differential_pressure, rotary_speed=AT_REST):
         """Axial force on the cam, F_A = F_R of eq. (11) (lbf); inertia at the rotary speed."""
-        f = self.axial_force_si(angle(theta), differential_pressure_si(differential_pressure), speed(rotary_speed))
-        return result(f, "F_A")
 
+    @twin("torque_si", "T_r", theta=angle, differential_pressure="Delta_p_m", rotary_speed=speed,
+          friction=_friction_arg)
     def torque(self, theta, differential_pressure, rotary_speed=AT_REST, friction=None):
         """Torque on the rotor, eq. (15) (ft*lbf; negative: absorbed). ``friction`` overrides mu."""
-        t = self.torque_si(angle(theta), differential_pressure_si(differential_pressure), speed(rotary_speed),
-                           _mu(friction))
-        return result(t, "T_r")
 
+    @twin("mean_torque_si", "T_bar", differential_pressure="Delta_p_m", rotary_speed=speed,
+          friction=_friction_arg)
     def mean_torque(self, differential_pressure, rotary_speed=AT_REST, friction=None):
         """Mean torque over a revolution by quadrature (ft*lbf)."""
-        t = self.mean_torque_si(float(differential_pressure_si(differential_pressure)), float(speed(rotary_speed)),
-                                _mu(friction))
-        return result(t, "T_bar")
 
     def mechanical_efficiency(self, differential_pressure, rotary_speed=AT_REST) -> float:
         """Mean torque with friction over the ideal dp D / (2 pi)."""
@@ -323,11 +325,10 @@ class Motor:
         th = np.asarray(th, dtype=float)
         return sum(self.module.torque_si(th - p, dp, omega, mu) for p in self.phases_si)
 
+    @twin("torque_si", "T_r", theta=angle, differential_pressure="Delta_p_m", rotary_speed=speed,
+          friction=_friction_arg)
     def torque(self, theta, differential_pressure, rotary_speed=AT_REST, friction=None):
         """The rotor torque, the sum of the modules' (ft*lbf)."""
-        t = self.torque_si(angle(theta), differential_pressure_si(differential_pressure), speed(rotary_speed),
-                           _mu(friction))
-        return result(t, "T_r")
 
     def grid(self):
         """The uniform periodic grid of one revolution (deg), endpoint excluded."""

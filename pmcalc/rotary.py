@@ -39,8 +39,9 @@ import sympy as sp
 from . import requirements as req
 from .axial_module import AT_REST, AxialModule, Motor, grid_si
 from .core.data import Parameter, load_parameters, with_overrides
-from .core.quantities import angle, arg, count, number, result, speed
+from .core.quantities import angle, arg, count, number, result, speed, twin
 from .core.quantities import friction as friction_coefficient
+from .core.quantities import speed as speed_arg  # the class below has a method named speed
 from .core.symbols import sym
 from .core.units import Q_, sigfig
 from .equations import rotary as eq
@@ -337,9 +338,9 @@ class RotaryModule:
         q = arg(flow_rate, "flow_rate", "Q", low=0.0, low_inclusive=True)
         return Q_(self.speed_si(q), "rad/s").to("rpm")
 
+    @twin("flow_at_si", "Q", theta=angle, rotary_speed=speed_arg)
     def flow_at(self, theta, rotary_speed):
         """The flow drawn at each rotor angle at a constant rotor speed (gpm); its mean is D N."""
-        return result(self.flow_at_si(angle(theta), speed(rotary_speed)), "Q")
 
     # -- the torque chain (Figure 17) -------------------------------------------------------------------
     def torque_si(self, dp, omega=0.0):
@@ -355,10 +356,9 @@ class RotaryModule:
         dp = arg(differential_pressure, "differential_pressure", "Delta_p_m")
         return result(np.vectorize(lambda p: self.torque_si(p, float(speed(rotary_speed))))(dp), "T_bar")
 
+    @twin("torque_at_si", "T_r", theta=angle, differential_pressure="Delta_p_m", rotary_speed=speed_arg)
     def torque_at(self, theta, differential_pressure, rotary_speed=AT_REST):
         """The rotor torque at each rotor angle (ft*lbf; signed)."""
-        dp = arg(differential_pressure, "differential_pressure", "Delta_p_m")
-        return result(self.torque_at_si(angle(theta), dp, speed(rotary_speed)), "T_r")
 
     def ideal_mean_torque(self, differential_pressure):
         """dp D / (2 pi) (ft*lbf): the mean torque without friction."""
