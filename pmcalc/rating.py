@@ -35,7 +35,7 @@ from .core.quantities import arg, speed
 from .core.units import Q_, sigfig
 from .pdm import PDM
 
-__all__ = ["Rating", "rating", "rating_si"]
+__all__ = ["Rating", "rated", "rating", "rating_si"]
 
 
 @dataclass(frozen=True)
@@ -155,3 +155,23 @@ def rating(motor, temperature=None, *, rotary_speed=None, exhaust_pressure=None)
     temp = model.value("temperature") if hasattr(model, "rotary") else model.temperature
     return Rating(_name(model), Q_(temp).to("degC"), Q_(dp, "Pa").to("psi"), binding, torque,
                   Q_(omega, "rad/s").to("rpm"), checks)
+
+
+def rated(model, temperature=None, **kwargs):
+    """``model`` (a piston motor) carrying its rating at ``temperature`` (:func:`rating`; ``kwargs`` as there): each
+    of its runs then gives its differential pressure over the rating (``Run.rating_ratio``) and warns
+    (``ValidityWarning``) above it.
+
+    >>> from pmcalc import Q_
+    >>> from pmcalc.control_volume import MotorModel
+    >>> m = rated(MotorModel.from_data())
+    >>> round(m.rated_pressure.to("psi").m)
+    488
+    >>> run = m.simulate(Q_(200, "rpm"), 0.95 * m.rated_pressure + Q_(2000, "psi"), Q_(2000, "psi"))
+    >>> round(run.rating_ratio, 6), run.laws["inside its rating"]
+    (0.95, True)
+    """
+    if not hasattr(model, "simulate"):
+        raise TypeError(f"model = {model!r} is not a piston motor (a MotorModel or a RotaryMotorModel)")
+    r = rating(model, temperature, **kwargs)
+    return model.with_(rated_pressure=r.pressure, **({} if temperature is None else {"temperature": temperature}))

@@ -76,6 +76,7 @@ EXCLUDED: dict[str, str] = {
     "strength.describe": "formats a list of checks (text)",
     "rating.rating_si": "the bisection over simulate behind rating (fuzzed through rating with a PDM)",
     "rating.Rating": "rating's result record",
+    "rating.rated": "the model with its rating (a bisection over simulate): tested in tests/test_rated.py",
     "design.REPORT_CASE": _DATA, "design.ROTARY_VARIABLES": _DATA, "design.VARIABLES": _DATA,
     "design.ReportDesign": "report_design's record", "design.Design": "evaluate's result record",
     "design.synthesize": "a long differential-evolution search (minutes)",

@@ -457,8 +457,10 @@ class ChamberMotor:
         sol, periods, change = solver.periodic(integrate, self.period_si() / 2, op.dp, cold, periodic_tol, max_periods,
                                                y0, upper=P_s + 10 * op.dp)
         run = evaluate(self, op, sol, panels, points)
+        rated = getattr(self, "rated_pressure", None)
         run = replace(run, periods=periods, cycle_change=change, converged=True,
-                      solve_seconds=time.perf_counter() - t0, start_state_si=tuple(sol.sol(np.array([0.0]))[:, 0]))
+                      solve_seconds=time.perf_counter() - t0, start_state_si=tuple(sol.sol(np.array([0.0]))[:, 0]),
+                      rating_ratio=math.nan if rated is None else op.dp / float(rated.to("Pa").m))
         if warn and run.regime == "brake":
             warnings.warn(f"rotary_speed = {sigfig(Q_(omega, 'rad/s').to('rpm').m)} rpm: the motor brakes "
                           f"(mean torque {sigfig(run.mean_torque.to('ft*lbf').m)} ft*lbf, shaft power "
@@ -469,7 +471,8 @@ class ChamberMotor:
         if warn and failed:
             numbers = run.validity()
             shown = {"ports incompressible": "port Mach", "ports' jets turbulent": "port Reynolds",
-                     "ports not choked": "port cavitation number", "chambers filled": "cavity fraction"}
+                     "ports not choked": "port cavitation number", "chambers filled": "cavity fraction",
+                     "inside its rating": "rating ratio"}
             detail = "; ".join(f"{law}: {shown[law]} {sigfig(numbers[shown[law]][0], 3)}, valid "
                                f"{numbers[shown[law]][1]}" for law in failed)
             warnings.warn(ValidityWarning(f"rotary_speed = {sigfig(Q_(omega, 'rad/s').to('rpm').m)} rpm, "
@@ -526,6 +529,9 @@ class MotorModel(ChamberMotor):
     #: The cam followers' ball (a length): None for ``data/design.toml``'s; the strength checks' contact
     #: (:mod:`pmcalc.strength`) and the synthesis read it, the kinematics take the cam radius as given.
     ball_diameter: object = None
+    #: The motor's rating (a differential pressure, :func:`pmcalc.rating.rated`), or None where it is not known:
+    #: each Run then says how far inside it the run is (``Run.rating_ratio``, a law of ``Run.laws``).
+    rated_pressure: object = None
 
     def __post_init__(self):
         self.module  # noqa: B018 - the module's values validated (and the module cached) here
@@ -645,6 +651,7 @@ class DriveMotor(ChamberMotor):
     compression: str = "isentropic"
     gap_law: str = "regimes"
     fluid: object = "water"
+    rated_pressure: object = None  # the motor's rating (a differential pressure), as MotorModel's
 
     def __post_init__(self):
         check_drive(self.module)

@@ -109,6 +109,8 @@ class Run:
     #: (:data:`QUASI_STATIC_LIMIT`): what decides whether chapter 3's quasi-static law would hold here (the control
     #: volume needs no such assumption).
     quasi_static_ratio: float = math.nan
+    #: The run's differential pressure over the motor's rating (its ``rated_pressure``; NaN where the model has none).
+    rating_ratio: float = math.nan
 
     @property
     def regime(self) -> str:
@@ -137,7 +139,9 @@ class Run:
         return {"ports incompressible": bool(self.port_mach < PORT_MACH_LIMIT),
                 "ports' jets turbulent": bool(self.port_reynolds > self.port_critical_reynolds),
                 "ports not choked": bool(self.port_cavitation_number > PORT_CAVITATION_CHOKING),
-                "chambers filled": not self.cavitation}
+                "chambers filled": not self.cavitation,
+                # a law of the motor's strength, judged only where the model carries its rating
+                **({} if math.isnan(self.rating_ratio) else {"inside its rating": bool(self.rating_ratio <= 1.0)})}
 
     @property
     def port_cavitation(self) -> bool:
@@ -156,6 +160,7 @@ class Run:
                                            "(inception)"),
                 "cavity fraction": (self.max_cavity_fraction, f"< {CAVITY_FLAG}"),
                 "quasi-static ratio": (self.quasi_static_ratio, f"< {QUASI_STATIC_LIMIT} (chapter 3's law)"),
+                **({} if math.isnan(self.rating_ratio) else {"rating ratio": (self.rating_ratio, "<= 1 (its rating)")}),
                 **{f"{k} gap Reynolds": (v, self.gap_regimes.get(k, "")) for k, v in self.gap_reynolds.items()}}
 
     @property

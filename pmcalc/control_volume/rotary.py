@@ -352,6 +352,7 @@ class RotaryMotorModel(RotaryChambers):
     compression: str = "isentropic"
     gap_law: str = "regimes"
     fluid: object = "water"
+    rated_pressure: object = None  # the motor's rating (a differential pressure), as MotorModel's
 
     def __post_init__(self):
         self.check_timing()  # builds the module, its stroke and ports: their errors raise here
