@@ -78,7 +78,7 @@ EXCLUDED: dict[str, str] = {
     "rating.Rating": "rating's result record",
     "rating.rated": "the model with its rating (a bisection over simulate): tested in tests/test_rated.py",
     "design.REPORT_CASE": _DATA, "design.ROTARY_VARIABLES": _DATA, "design.VARIABLES": _DATA,
-    "design.ReportDesign": "report_design's record", "design.Design": "evaluate's result record",
+    "design.ReportDesign": "report_design's record", "design.report_design_record": "report_design's choice as a dict (no inputs)", "design.Design": "evaluate's result record",
     "design.synthesize": "a long differential-evolution search (minutes)",
     "design.report_design": "synthesizes the report's design (minutes)",
     "design.evaluate_rotary": "a rotary solve per module count (seconds): tested in tests/test_design.py",
