@@ -219,3 +219,29 @@ def test_the_ripple_at_the_motor_and_at_the_standpipe():
         sim.pressure_ripple("annulus")
     with pytest.raises(ValueError, match="kind = 'mean' is not one of"):
         sim.pressure_ripple("motor", "mean")
+
+
+def test_the_steady_drops_and_section_bounds_are_the_plain_formulas():
+    # _steady's three passes (the table's coordinate, its look-up, the drop) against the one-pass formula, with
+    # flows of both signs, at the table's ends and beyond it (flagged for the caller)
+    line = mud_line(ds.Drillstring.from_data(pipe_length=Q_(900, "m")))
+    sec, _, _, dx, table, inv_h, *_ = line.arrays()
+    top = table.shape[1] - 1.000001
+    rng = np.random.default_rng(7)
+    q = np.concatenate([rng.normal(0.003, 0.002, 200), [0.0, -0.0, mudline.TABLE_FLOW * 0.999999]])
+    for flows, beyond in ((q, False), (np.append(q, -1.5 * mudline.TABLE_FLOW), True)):
+        fd = rng.normal(0, 100, flows.size)
+        fu = np.zeros(flows.size)
+        u = np.minimum(np.abs(flows) * inv_h, top)
+        j = u.astype(np.int64)
+        g = table[1, j] + (u - j) * (table[1, j + 1] - table[1, j])
+        want = fd + dx[1] * np.copysign(g, flows)
+        assert mudline._steady(flows, dx[1], table[1], inv_h, top, fd, fu) == beyond
+        np.testing.assert_allclose(fd, want, rtol=1e-14, atol=1e-12)
+        np.testing.assert_array_equal(fu, fd)
+    # each section's interior nodes, as a scan of the nodes' sections finds them
+    bounds = mudline.section_bounds(sec, dx.size)
+    N = sec.size - 1
+    assert bounds[0] == 1 and bounds[-1] == N
+    for s in range(dx.size):
+        assert np.all(sec[bounds[s]:bounds[s + 1]] == s)

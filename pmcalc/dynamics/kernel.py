@@ -25,7 +25,7 @@ import math
 import numpy as np
 from numba import njit
 
-from .mudline import advance, bottom_invariant, drops, finish, line_energy, pipe_loss, schedule
+from .mudline import advance, bottom_invariant, drops, finish, line_energy, pipe_loss, schedule, section_bounds
 
 __all__ = ["COLUMNS", "STATS", "lookup", "pipe_loss", "run", "stable_step"]
 
@@ -65,6 +65,27 @@ def _index(grid, x):
 
 
 @njit(cache=True)
+def _index_near(grid, x, j):
+    """:func:`_index`, trying the cell j first (the last step's: the table's point moves by a fraction of a cell in
+    a step, so the search is mostly skipped); the same cell and fraction, the cell being unique on a rising grid."""
+    n = grid.size
+    if x <= grid[0]:
+        return 0, 0.0
+    if x >= grid[n - 1]:
+        return n - 2, 1.0
+    if not grid[j] <= x < grid[j + 1]:
+        lo, hi = 0, n - 1
+        while hi - lo > 1:
+            mid = (lo + hi) // 2
+            if grid[mid] <= x:
+                lo = mid
+            else:
+                hi = mid
+        j = lo
+    return j, (x - grid[j]) / (grid[j + 1] - grid[j])
+
+
+@njit(cache=True)
 def lookup(table, phi_count, omega_grid, dp_grid, phi, omega, dp):
     """Trilinear interpolation of a (phi, omega, dp) table; phi periodic on a uniform grid of one revolution."""
     u = (phi % (2 * math.pi)) / (2 * math.pi) * (phi_count - 1)
@@ -86,33 +107,35 @@ def lookup(table, phi_count, omega_grid, dp_grid, phi, omega, dp):
 
 
 @njit(cache=True)
-def _cell(phi_count, omega_grid, phi, omega):
-    """The (phi, omega) cell of a table and the fractions in it (phi periodic on a uniform grid)."""
+def _cell(phi_count, omega_grid, phi, omega, j):
+    """The (phi, omega) cell of a table (phi periodic on a uniform grid; omega's searched from the cell j) and the
+    bilinear weights in it: (i, j, w_00, w_01, w_10, w_11), w_ab the weight of the corner (i + a, j + b)."""
     u = (phi % (2 * math.pi)) / (2 * math.pi) * (phi_count - 1)
     i = int(u)
     if i >= phi_count - 1:
         i = phi_count - 2
-    j, b = _index(omega_grid, omega)
-    return i, u - i, j, b
+    a = u - i
+    j, b = _index_near(omega_grid, omega, j)
+    return i, j, (1 - a) * (1 - b), (1 - a) * b, a * (1 - b), a * b
 
 
 @njit(cache=True)
-def _at(table, i, a, j, b, dp_grid, dp):
-    """:func:`lookup` in the cell (i, a, j, b) of :func:`_cell` at dp, and its derivative in dp (the interpolant is
-    linear in dp within a cell; 0 outside the grid, where it is held at its edge)."""
-    k, c = _index(dp_grid, dp)
+def _at(table, i, j, w00, w01, w10, w11, dp_grid, dp, k):
+    """:func:`lookup` in the cell and weights of :func:`_cell` at dp (its cell searched from k), its derivative in dp
+    (the interpolant is linear in dp within a cell; 0 outside the grid, where it is held at its edge) and dp's
+    cell."""
+    k, c = _index_near(dp_grid, dp, k)
     out = 0.0
     slope = 0.0
     for di in range(2):
-        wa = a if di else 1 - a
         for dj in range(2):
-            w = wa * (b if dj else 1 - b)
+            w = (w10 if dj == 0 else w11) if di else (w00 if dj == 0 else w01)
             lo = table[i + di, j + dj, k]
             hi = table[i + di, j + dj, k + 1]
             out += w * (lo + c * (hi - lo))
             slope += w * (hi - lo)
     inside = dp_grid[0] < dp < dp_grid[dp_grid.size - 1]
-    return out, (slope / (dp_grid[k + 1] - dp_grid[k]) if inside else 0.0)
+    return out, (slope / (dp_grid[k + 1] - dp_grid[k]) if inside else 0.0), k
 
 
 @njit(cache=True)
@@ -125,7 +148,9 @@ def _dry(other, inertia, speed, dt, static, kinetic, w_c):
     return limit * (1.0 if needed > 0 else -1.0), False
 
 
-@njit(cache=True, nogil=True)  # nogil: a thread pool runs maps in parallel
+# nogil: a thread pool runs maps in parallel; numpy's error model: no zero-division checks (the divisors are masses,
+# inertias, steps, positive), which kept the speeds' pass from being vectorised
+@njit(cache=True, nogil=True, error_model="numpy")
 def run(dt, steps, every, settle, m, k, c, fs, f_kin, w_c, top_stiff, kp, ki, speed_times, speed_values,
         has_motor, rotor_inertia, phi_count, omega_grid, dp_grid, torque_table, flow_table, pump_times,
         pump_values, dp_limit, line_every, sec, bp, bm, dx, table, inv_h, per_length, cu, decay, gain, compress,
@@ -158,6 +183,15 @@ def run(dt, steps, every, settle, m, k, c, fs, f_kin, w_c, top_stiff, kp, ki, sp
     fu_n = np.zeros(N + 1)
     if has_motor:
         drops(q_l, y_l, sec, dx, table, inv_h, per_length, cu, fd, fu)
+    bounds = section_bounds(sec, dx.size)
+    # the loop's invariants, out of it: the elements' torques (a pass of their own, which the compiler vectorises:
+    # the chain's accumulation, each node's torque waiting on the last's, does not), the nodes with wall friction
+    # (the speeds' pass then has no branch), the table's cells of the last step (searched from)
+    tension = np.zeros(n - 1)
+    walled = np.array([i for i in range(1, n) if fs[i] > 0 and (has_motor or i < n - 1)], np.int64)
+    cell_omega = 0
+    cell_dp = 0
+    cell_torque = 0
     dp = p_l[N]
     q_b = q_l[N]
     q_sum = 0.0  # the motor's flow summed over the line's step
@@ -173,13 +207,15 @@ def run(dt, steps, every, settle, m, k, c, fs, f_kin, w_c, top_stiff, kp, ki, sp
     for step in range(steps + 1):
         t = step * dt
         # -- torques at the start of the step ---------------------------------------------------------------
-        for i in range(n):
-            force[i] = -c[i] * omega[i]
+        # each node's: its damping, the element above's torque, less the element below's (the same sums, in the same
+        # order, as accumulating element by element)
         for e in range(n - 1):
-            te = k[e] * (theta[e] - theta[e + 1])
-            force[e] -= te
-            force[e + 1] += te
-        top_torque = k[0] * (theta[0] - theta[1])
+            tension[e] = k[e] * (theta[e] - theta[e + 1])
+        force[0] = -c[0] * omega[0] - tension[0]
+        for i in range(1, n - 1):
+            force[i] = -c[i] * omega[i] + tension[i - 1] - tension[i]
+        force[n - 1] = -c[n - 1] * omega[n - 1] + tension[n - 2]
+        top_torque = tension[0]
         set_speed = schedule(speed_times, speed_values, t)
         wob_cut = schedule(wob_times, cut_torque, t)
         wob_static = schedule(wob_times, static_friction, t)
@@ -201,25 +237,26 @@ def run(dt, steps, every, settle, m, k, c, fs, f_kin, w_c, top_stiff, kp, ki, sp
                 # below, with the characteristic from that time (theta = 1)
                 q_p0 = schedule(pump_times, pump_values, t - dt_line)
                 q_p1 = schedule(pump_times, pump_values, t)
-                advance(p_l, q_l, y_l, fd, fu, sec, bp, bm, dx, table, inv_h, per_length, cu, decay, gain, c_s, q_p0,
-                        q_p1, dt_line, p_n, q_n, fd_n, fu_n)
+                advance(p_l, q_l, y_l, fd, fu, sec, bounds, bp, bm, dx, table, inv_h, per_length, cu, decay, gain, c_s,
+                        q_p0, q_p1, dt_line, p_n, q_n, fd_n, fu_n)
                 theta_l = 1.0
             else:
                 theta_l = j_line / line_every
             # the motor's end: p_N = C_P - B Q_N with Q_N the motor's flow at dp = p_N (over the exhaust), by
-            # Newton's steps on the table's interpolant (linear in dp within a cell: two steps land on it)
+            # Newton's steps on the table's interpolant (linear in dp within a cell: two steps land on it) from the
+            # last step's dp, in the table's cell of (phi, omega) found once for the step
             c_p = bottom_invariant(p_l, q_l, fd, bp, theta_l)
             b_n = bp[N]
-            ci, ca, cj, cb = _cell(phi_count, omega_grid, phi, rel)
+            ci, cell_omega, w00, w01, w10, w11 = _cell(phi_count, omega_grid, phi, rel, cell_omega)
             for _ in range(2):
-                q_m, slope = _at(flow_table, ci, ca, cj, cb, dp_grid, dp)
+                q_m, slope, cell_dp = _at(flow_table, ci, cell_omega, w00, w01, w10, w11, dp_grid, dp, cell_dp)
                 dp_next = (c_p - b_n * (q_m - slope * dp)) / (1.0 + b_n * slope)
                 q_m += slope * (dp_next - dp)
                 dp = dp_next
             q_b = q_m
             if dp >= dp_limit:  # the relief at the motor holds it at its rating, passing the rest to the annulus
                 dp = dp_limit
-                q_m, _ = _at(flow_table, ci, ca, cj, cb, dp_grid, dp)
+                q_m, _, cell_dp = _at(flow_table, ci, cell_omega, w00, w01, w10, w11, dp_grid, dp, cell_dp)
                 q_b = (c_p - dp) / b_n
                 at_rating = True
             if step > 0:
@@ -236,7 +273,8 @@ def run(dt, steps, every, settle, m, k, c, fs, f_kin, w_c, top_stiff, kp, ki, sp
                 q_l, q_n = q_n, q_l
                 fd, fd_n = fd_n, fd
                 fu, fu_n = fu_n, fu
-            motor_torque, _ = _at(torque_table, ci, ca, cj, cb, dp_grid, dp)
+            motor_torque, _, cell_torque = _at(torque_table, ci, cell_omega, w00, w01, w10, w11, dp_grid, dp,
+                                               cell_torque)
             force[n - 1] -= motor_torque  # the reaction on the housing
             bit_torque, stuck = _dry(motor_torque, rotor_inertia, w_r, dt, stat, kin, bit_w_c)
             acc_bit = (motor_torque - bit_torque) / rotor_inertia
@@ -247,10 +285,10 @@ def run(dt, steps, every, settle, m, k, c, fs, f_kin, w_c, top_stiff, kp, ki, sp
             acc_bit = 0.0
         # -- the string's nodes (node 0: the top drive) -----------------------------------------------------
         w_bottom_old = omega[n - 1]
+        for i in walled:
+            fr, _ = _dry(force[i], m[i], omega[i], dt, fs[i], f_kin * fs[i], w_c)
+            force[i] -= fr
         for i in range(1, n):
-            if fs[i] > 0 and (has_motor or i < n - 1):
-                fr, _ = _dry(force[i], m[i], omega[i], dt, fs[i], f_kin * fs[i], w_c)
-                force[i] -= fr
             omega[i] += dt * force[i] / m[i]
         if not has_motor:
             acc_bit = (omega[n - 1] - w_bottom_old) / dt

@@ -313,13 +313,30 @@ def drops(q, y, sec, dx, table, inv_h, per_length, cu, fd, fu):
             fu[i] = _drop(q[i], i, sec[i - 1], y, dx, table, inv_h, per_length, cu)
 
 
+@njit(cache=True)
+def section_bounds(sec, n_sec):
+    """The interior nodes (1 to N - 1) of each section, from ``sec`` (:meth:`MudLine.arrays`): section s's are
+    bounds[s] to bounds[s + 1] (the last's up to N, the bottom node being the caller's)."""
+    N = sec.size - 1
+    bounds = np.empty(n_sec + 1, np.int64)
+    lo = 1
+    for s in range(n_sec):
+        bounds[s] = lo
+        while lo < N and sec[lo] == s:
+            lo += 1
+    bounds[n_sec] = lo
+    return bounds
+
+
 @njit(cache=True, error_model="numpy")
-def advance(p, q, y, fd, fu, sec, bp, bm, dx, table, inv_h, per_length, cu, decay, gain, c_s, pump_old, pump_new,
-            dt, p_new, q_new, fd_new, fu_new):
+def advance(p, q, y, fd, fu, sec, bounds, bp, bm, dx, table, inv_h, per_length, cu, decay, gain, c_s, pump_old,
+            pump_new, dt, p_new, q_new, fd_new, fu_new):
     """One line step of the interior nodes and the top (the standpipe) from (p, q) and the drops fd, fu (of
     :func:`drops`) at the old time into (p_new, q_new), with their unsteady states y (in place) and drops (fd_new,
     fu_new); the bottom node is
     :func:`finish`'s, after the caller's end (the motor, a set flow or pressure) on :func:`bottom_invariant`.
+    ``bounds`` are the sections' interior nodes (:func:`section_bounds`, found once for a run: the line's step is
+    the run's inner loop, and a scan of the nodes for them each step cost as much as a pass of the scheme).
 
     Along C+ from node i - 1 and C- from node i + 1 (B the segments' impedances, F their friction drops at the feet):
     p_i' = C_P - B_up Q_i', p_i' = C_M + B_down Q_i', C_P = p_(i-1) + B_up Q_(i-1) - F, C_M = p_(i+1) - B_down
@@ -333,23 +350,18 @@ def advance(p, q, y, fd, fu, sec, bp, bm, dx, table, inv_h, per_length, cu, deca
         qn = (cp - cm) / (bp[i] + bm[i])
         q_new[i] = qn
         p_new[i] = cp - bp[i] * qn
-    n_sec = dx.size
     top = table.shape[1] - 1.000001
-    lo = 1
-    for s in range(n_sec):
-        hi = lo
-        while hi < N and sec[hi] == s:
-            hi += 1
+    for s in range(dx.size):
+        lo, hi = bounds[s], bounds[s + 1]
         _unsteady(q[lo:hi], q_new[lo:hi], y[0, lo:hi], y[1, lo:hi], y[2, lo:hi], decay[s, 0], decay[s, 1],
                   decay[s, 2], gain[s, 0], gain[s, 1], gain[s, 2], cu[s] * dx[s], fd_new[lo:hi])
-        _steady(q_new[lo:hi], dx[s], table[s], inv_h, top, fd_new[lo:hi], fu_new[lo:hi])
-        for i in range(lo, hi):  # beyond the table, the laws themselves
-            if abs(q_new[i]) * inv_h > top:
-                fd_new[i] = _drop(q_new[i], i, s, y, dx, table, inv_h, per_length, cu)
-                fu_new[i] = fd_new[i]
+        if _steady(q_new[lo:hi], dx[s], table[s], inv_h, top, fd_new[lo:hi], fu_new[lo:hi]):
+            for i in range(lo, hi):  # beyond the table (rare: 790 gpm), the laws themselves
+                if abs(q_new[i]) * inv_h > top:
+                    fd_new[i] = _drop(q_new[i], i, s, y, dx, table, inv_h, per_length, cu)
+                    fu_new[i] = fd_new[i]
         if s > 0 and lo < N:  # the joint's drop over the section above
             fu_new[lo] = _drop(q_new[lo], lo, s - 1, y, dx, table, inv_h, per_length, cu)
-        lo = hi
     # the standpipe: C_s (p' - p) / dt = (Q_p + Q_p') / 2 - (Q_0 + Q_0') / 2, with Q_0' = (p' - C_M) / B
     cm = p[1] - bm[0] * q[1] + fu[1]
     b = bm[0]
@@ -378,15 +390,28 @@ def _unsteady(q, q_new, y0, y1, y2, e0, e1, e2, g0, g1, g2, c, fd_new):
 @njit(cache=True, error_model="numpy", fastmath=True)
 def _steady(q_new, d, row, inv_h, top, fd_new, fu_new):
     """The steady drops d J(Q') of one section's nodes (slices) from its table's row, added to fd_new, into fu_new
-    too (beyond the table, the caller's)."""
-    for i in range(q_new.size):
-        x = q_new[i]
-        u = min(abs(x) * inv_h, top)
-        j = int(u)
-        g = row[j] + (u - j) * (row[j + 1] - row[j])
-        f = fd_new[i] + d * math.copysign(g, x)
+    too; True if any node's flow is beyond the table (those the caller's: flagged here, in the same pass, so that
+    the caller passes over the nodes again only then).
+
+    In three passes, fu_new holding the table's coordinate u = |Q'| / h, then J: the table's look-up (a load at a
+    computed index, which the compiler does not vectorise on this machine) is a short scalar pass of its own, and
+    the coordinate's and the drop's arithmetic vectorised around it; the index unsigned (u >= 0), without the
+    negative index's wrap-around. The same operations on the same values as one pass."""
+    n = q_new.size
+    beyond = False
+    for i in range(n):
+        v = abs(q_new[i]) * inv_h
+        beyond |= v > top
+        fu_new[i] = min(v, top)
+    for i in range(n):
+        u = fu_new[i]
+        j = np.uint64(u)
+        fu_new[i] = row[j] + (u - j) * (row[j + np.uint64(1)] - row[j])
+    for i in range(n):
+        f = fd_new[i] + d * math.copysign(fu_new[i], q_new[i])
         fd_new[i] = f
         fu_new[i] = f
+    return beyond
 
 
 @njit(cache=True, error_model="numpy")
@@ -488,6 +513,7 @@ def _run_line(steps, dt, pump_times, pump_values, bottom_flow, bottom_times, bot
     fu = np.zeros(N + 1)
     fu_new = np.zeros(N + 1)
     drops(q, y, sec, dx, table, inv_h, per_length, cu, fd, fu)
+    bounds = section_bounds(sec, dx.size)
     pumped = 0.0
     through = 0.0
     for n in range(steps + 1):
@@ -503,7 +529,7 @@ def _run_line(steps, dt, pump_times, pump_values, bottom_flow, bottom_times, bot
             break
         qp0 = schedule(pump_times, pump_values, t)
         qp1 = schedule(pump_times, pump_values, t + dt)
-        advance(p, q, y, fd, fu, sec, bp, bm, dx, table, inv_h, per_length, cu, decay, gain, c_s, qp0, qp1, dt,
+        advance(p, q, y, fd, fu, sec, bounds, bp, bm, dx, table, inv_h, per_length, cu, decay, gain, c_s, qp0, qp1, dt,
                 p_new, q_new, fd_new, fu_new)
         cp = bottom_invariant(p, q, fd, bp, 1.0)
         b = schedule(bottom_times, bottom_values, t + dt)
