@@ -22,8 +22,26 @@ def _nan(x):
     return math.nan if x is None else x
 
 
+#: The operating map's fields: each one's name in the returned dict, its unit (None: a plain number), and how it is
+#: read off a Run. A column of the map is a list of rows of these, in this order; the map is assembled by name.
+MAP_FIELDS = (
+    ("mean_torque", "ft*lbf", lambda run: run.mean_torque.to("ft*lbf").m),
+    ("mean_supply_flow", "gpm", lambda run: run.mean_supply_flow.to("gpm").m),
+    ("efficiency", None, lambda run: _nan(run.efficiency)),
+    ("min_pressure", "psi", lambda run: run.min_pressure.to("psi").m),
+    ("volumetric_efficiency", None, lambda run: _nan(run.volumetric_efficiency)),
+    ("mechanical_efficiency", None, lambda run: _nan(run.mechanical_efficiency)),
+    ("motoring", None, lambda run: float(run.regime == "motor")),
+    ("max_cavity_fraction", None, lambda run: run.max_cavity_fraction),
+    ("piston_reynolds", None, lambda run: max(v for k, v in run.gap_reynolds.items() if k != "gland")),
+    ("gland_reynolds", None, lambda run: run.gap_reynolds["gland"]),
+    ("port_mach", None, lambda run: run.port_mach),
+    ("port_cavitation_number", None, lambda run: run.port_cavitation_number),
+)
+
+
 def _solve_column(args):
-    """One supply pressure at every speed (a column of the map)."""
+    """One supply pressure at every speed (a column of the map): a row of :data:`MAP_FIELDS` per speed."""
     model, speeds, ps, pe, rtol = args
     out = []
     for n in speeds:
@@ -31,11 +49,7 @@ def _solve_column(args):
         # the last point's state, and lands as close to the periodic state.
         run = model.simulate(Q_(n, "rpm"), Q_(ps, "psi"), Q_(pe, "psi"), rtol=rtol,
                              periodic_tol=max(1e-6, 10 * rtol), points=61, warn=False)
-        out.append((run.mean_torque.to("ft*lbf").m, run.mean_supply_flow.to("gpm").m, _nan(run.efficiency),
-                    run.min_pressure.to("psi").m, _nan(run.volumetric_efficiency),
-                    _nan(run.mechanical_efficiency), float(run.regime == "motor"), run.max_cavity_fraction,
-                    max(v for k, v in run.gap_reynolds.items() if k != "gland"), run.gap_reynolds["gland"],
-                    run.port_mach, run.port_cavitation_number))
+        out.append(tuple(read(run) for _, _, read in MAP_FIELDS))
     return out
 
 
@@ -74,15 +88,13 @@ def operating_map(model: ChamberMotor, rotary_speeds, supply_pressures, exhaust_
             print(f"\roperating map: {k * len(speeds)}/{len(jobs) * len(speeds)} points", end="", flush=True)
     if progress:
         print()
-    arr = np.array(columns).transpose(1, 0, 2)  # (speeds, pressures, quantities)
-    return {"rotary_speed": Q_(speeds, "rpm"), "supply_pressure": Q_(pressures, "psi"),
-            "differential_pressure": Q_(pressures - pe, "psi"),
-            "mean_torque": Q_(arr[..., 0], "ft*lbf"), "mean_supply_flow": Q_(arr[..., 1], "gpm"),
-            "efficiency": arr[..., 2], "min_pressure": Q_(arr[..., 3], "psi"),
-            "volumetric_efficiency": arr[..., 4], "mechanical_efficiency": arr[..., 5],
-            "motoring": arr[..., 6] > 0.5, "max_cavity_fraction": arr[..., 7],
-            "piston_reynolds": arr[..., 8], "gland_reynolds": arr[..., 9], "port_mach": arr[..., 10],
-            "port_cavitation_number": arr[..., 11]}
+    arr = np.array(columns).transpose(1, 0, 2)  # (speeds, pressures, fields)
+    out = {"rotary_speed": Q_(speeds, "rpm"), "supply_pressure": Q_(pressures, "psi"),
+           "differential_pressure": Q_(pressures - pe, "psi")}
+    for k, (name, unit, _) in enumerate(MAP_FIELDS):
+        out[name] = arr[..., k] if unit is None else Q_(arr[..., k], unit)
+    out["motoring"] = out["motoring"] > 0.5
+    return out
 
 
 def _solve_angle_column(args):
