@@ -56,6 +56,9 @@ sphinx:
                  sphinx_external_toc, sphinx.ext.intersphinx, sphinx_design, sphinx_book_theme,
                  sphinxcontrib.bibtex, launch_links]
     nb_execution_raise_on_error: true
+    # Each figure's output also carries its data (text/csv) and font audit for tools/downloads.py
+    # (pmcalc.report.downloads); the page renders neither, and myst-nb would warn of them as unknown types.
+    suppress_warnings: [mystnb.unknown_mime_type]
     nb_output_stderr: warn
     nb_render_markdown_format: myst
     # Widgets cannot compute without a kernel; do not load their JavaScript from a CDN.

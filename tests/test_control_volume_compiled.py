@@ -1,18 +1,20 @@
-"""The compiled path: the generated kernels are sympy's equations, the compiled right-hand side is the Python
-one, the compiled solve is the scipy solve, and the scipy engine loads no compiled integrator. (The integrator
-itself, :mod:`pmcalc.numerics.radau`, is tested on stiff problems with known answers in tests/numerics.)"""
+"""The compiled path: the generated kernels are sympy's equations (their numbers, at random points), the
+compiled right-hand side is the Python one, the compiled solve is the scipy solve, and the scipy engine loads no
+compiled integrator. (The integrator itself, :mod:`pmcalc.numerics.radau`, is tested on stiff problems with known
+answers in tests/numerics.)"""
 
+import inspect
 import subprocess
 import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
+import sympy as sp
 from scipy.integrate import Radau, solve_ivp
 
 from pmcalc import Q_
-from pmcalc.control_volume import MotorModel, compiled
-from pmcalc.control_volume.codegen import kernel_source
+from pmcalc.control_volume import MotorModel, codegen, compiled, kernels
 from pmcalc.numerics.dense import Dense
 
 N, PS, PE = Q_(200, "rpm"), Q_(2600, "psi"), Q_(2000, "psi")
@@ -22,9 +24,43 @@ MODELS = {"design": {}, "hot": {"temperature": Q_(300, "degC")}, "cycloidal, und
           "polynomial, no clearance": {"law": "polynomial345", "clearance": Q_(0, "in")}}
 
 
-def test_the_kernels_are_what_sympy_prints_now():
-    path = Path(compiled.__file__).with_name("kernels.py")
-    assert path.read_text() == kernel_source(), "regenerate with tools/generatekernels.py"
+#: Where each kernel argument is drawn from (SI; a seeded grid): the cam, the orifice, the chamber fluid, eq. (24),
+#: the chambers' state and inputs, the laws' values and slopes.
+RANGES = {"S": (0.01, 0.05), "m": (1.0, 4.0), "theta": (0.0, 0.8), "k": (1e-5, 1e-3), "dp": (-2e7, 2e7),
+          "p_cr": (1e3, 1e5), "P": (1e5, 3e7), "K_0": (1.5e9, 2.5e9), "K_1": (4.0, 8.0), "P_e": (1e6, 2e7),
+          "p_v": (1e3, 5e4), "x_g0": (1e-4, 1e-2), "n_g": (1.0, 1.4), "K_c": (1e10, 1e11), "beta_f": (1e9, 2e9),
+          "V": (1e-5, 1e-3), "Q": (-1e-2, 1e-2), "omega": (10.0, 50.0), "dV_dtheta": (-1e-4, 1e-4),
+          "P_A": (1e5, 3e7), "P_B": (1e5, 3e7), "z": (0.0, 0.03), "v": (-0.02, 0.02), "rise": (0.0, 1e-4),
+          "ret": (0.0, 1e-4), "V0": (1e-5, 1e-4), "A": (1e-3, 1e-2), "P_s": (1e6, 3e7), "drag": (-1e-3, 1e-3),
+          "q_": (-1e-2, 1e-2), "b_": (1e9, 2e9), "dq_": (1e-12, 1e-8), "db_": (1.0, 10.0)}
+
+
+def _draw(rng, name):
+    """A value of the argument ``name`` (the laws' values and slopes by their prefix: q_sA, dq_sA, b_A, db_A)."""
+    key = name if name in RANGES else name[:name.index("_") + 1]
+    return rng.uniform(*RANGES[key])
+
+
+def test_the_tool_that_prints_the_kernels_exists():
+    assert (Path(__file__).resolve().parents[1] / codegen.TOOL).is_file()
+    assert codegen.TOOL in kernels.__doc__
+
+
+@pytest.mark.parametrize("spec", codegen.kernel_specs(), ids=lambda spec: spec[0])
+def test_the_printed_kernels_are_the_numbers_of_sympys_equations(spec):
+    # Each kernel of kernels.py, compiled, against its sympy expression lambdified now (no cse: another
+    # evaluation order), at 200 points of a seeded grid: 1e-12 relative, so the compiled path cannot drift.
+    name, args, expr, _ = spec
+    again = f"kernels.py differs from sympy's equations: regenerate with {codegen.TOOL}"
+    printed = getattr(kernels, name, None)
+    assert printed is not None, again
+    assert list(inspect.signature(printed.py_func).parameters) == [a.name for a in args], again
+    fresh = sp.lambdify(args, expr, "math")
+    rng = np.random.default_rng(24)
+    for _ in range(200):
+        x = [_draw(rng, a.name) for a in args]
+        assert np.atleast_1d(printed(*x)) == pytest.approx(np.atleast_1d(fresh(*x)), rel=1e-12, abs=1e-300), again
+    assert set(n for n, f in vars(kernels).items() if hasattr(f, "py_func")) == {s[0] for s in codegen.kernel_specs()}
 
 
 @pytest.mark.parametrize("name", MODELS)

@@ -44,7 +44,9 @@ def test_the_toy_motor_runs():
     run = motor.simulate(N, PS, PE)
     assert run.regime == "motor"
     assert 0 < run.volumetric_efficiency <= 1 and 0 < run.efficiency < 1
-    assert abs(run.energy_balance) < 1e-4
+    # the energy balance closes as the solve converges (measured: 1.2e-4 at rtol 1e-6, 1.3e-6 at 1e-8)
+    assert abs(run.energy_balance) < 2e-4
+    assert abs(motor.simulate(N, PS, PE, rtol=1e-8).energy_balance) < 5e-6
     # by hand: D = 2 m A S = 4 in^3/rev, the ideal torque dp D / (2 pi) = 600 * 4 / (2 pi) in*lbf = 31.8 ft*lbf;
     # friction (mu = 0.05) and the ports cost some of it, leakage none of the torque
     ideal = 600 * 4 / (2 * math.pi) / 12

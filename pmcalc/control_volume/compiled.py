@@ -3,12 +3,15 @@ chamber fluid's integrals; :func:`integrate` hands the right-hand side to the ge
 :mod:`pmcalc.numerics.radau`.
 
 The same model as :meth:`MotorModel.system_si` (a test holds the two to 1e-12 at random states). The equations
-themselves are printed from sympy into ``kernels.py`` (:mod:`.codegen`); this module holds the algorithms the
-equations need: the cam's fold, the port windows, the gap tables' Hermite interpolation, the Bingham gap's Newton
-iteration, the assembly (:func:`rhs_jac`, in the form the integrator calls) and the Gauss-Legendre quadrature of
-the fluid's integrals. :func:`integrate` is scipy's Radau IIA (Hairer & Wanner 1996, sec. IV.8) compiled into one
-function with :func:`rhs_jac` (the generic integrator inlined, the right-hand side called directly): Python's
-per-call overhead, which takes most of a scipy solve of a system this small, is gone. numba caches the machine
+themselves are printed from sympy into ``kernels.py`` (:mod:`.codegen`): the cam laws, the orifice, the fluid's
+modulus and the whole right-hand side of eq. (24) for both chambers with its Jacobian
+(:mod:`pmcalc.equations.chamber_rhs`, the laws' values and slopes its arguments). This module holds the
+algorithms the equations need: the cam's fold, the port windows, the gap tables' Hermite interpolation, the
+Bingham gap's Newton iteration, the laws' evaluation, each a value and a slope (:func:`rhs_jac`, in the form the
+integrator calls) and the Gauss-Legendre quadrature of the fluid's integrals. :func:`integrate` is scipy's
+Radau IIA (Hairer & Wanner 1996, sec. IV.8) compiled into one function with :func:`rhs_jac` (the generic
+integrator inlined, the right-hand side called directly): Python's per-call overhead, which takes most of a scipy
+solve of a system this small, is gone. numba caches the machine
 code on disk beside this module, so only the first run on a machine compiles (some seconds). The cache of
 :func:`integrate` follows this file: after a change to ``pmcalc/numerics/radau.py`` alone, delete
 ``__pycache__/compiled.integrate-*`` (numba does not see it).
@@ -173,35 +176,35 @@ def rhs_jac(th, P, args, f, J, want_jac):
     """dP/dtheta of chambers A and B at their pressures ``P`` into ``f``, and their Jacobian into ``J`` when
     ``want_jac``, in the form :func:`pmcalc.numerics.radau.radau_iia` calls: ``args`` = (p, *tabs), the parameters
     (:func:`pack`) and the ln Re tables and slopes of the gap across the piston, the gland and the second gap
-    across (:meth:`.model.ChamberMotor.compiled_si`)."""
+    across (:meth:`.model.ChamberMotor.compiled_si`). Here only the laws are evaluated, each a value and a slope
+    at the calls of :data:`pmcalc.equations.chamber_rhs.CALLS`; eq. (24) and its Jacobian are the printed
+    kernels ``chamber_rhs`` and ``chamber_jac`` (sympy's, :mod:`.codegen`)."""
     PA, PB = P[0], P[1]
     p, lr_p, sl_p, lr_g, sl_g, lr_b, sl_b = args
     z, v = _kinematics(int(p[0]), p[1], p[2], th)
-    A, S, V0, omega, P_s, P_e, kk, p_cr = p[3], p[1], p[4], p[17], p[15], p[16], p[13], p[14]
+    A, S, V0, omega, P_s, P_e, kk, p_cr, drag = p[3], p[1], p[4], p[17], p[15], p[16], p[13], p[14], p[18]
     phi = th % p[5]
-    rise = p[6] * opening(phi, p[7], p[8], p[9], p[5])
-    ret = p[6] * opening(phi, p[10], p[11], p[12], p[5])
-    V_A, V_B, dV = V0 + A * z, V0 + A * (S - z), A * v
+    rise = p[6] * opening(phi, p[7], p[8], p[9], p[5])  # supply-A and exhaust-B
+    ret = p[6] * opening(phi, p[10], p[11], p[12], p[5])  # exhaust-A and supply-B
     ka, kr = kk * rise, kk * ret
-    q_ab, g_ab = gap(p, 26, lr_p, sl_p, PA - PB)
-    q_b, g_b = gap(p, 42, lr_b, sl_b, PA - PB)  # a second gap across (the rotary module's hub)
-    q_ab += q_b + p[18] * v
-    g_ab += g_b
-    q_gA, g_gA = gap(p, 34, lr_g, sl_g, PA - P_e)
-    q_gB, g_gB = gap(p, 34, lr_g, sl_g, PB - P_e)
-    Q_A = k.orifice(ka, P_s - PA, p_cr) + k.orifice(kr, P_e - PA, p_cr) - q_ab - q_gA
-    Q_B = k.orifice(kr, P_s - PB, p_cr) + k.orifice(ka, P_e - PB, p_cr) + q_ab - q_gB
+    q_ab, dq_ab = gap(p, 26, lr_p, sl_p, PA - PB)
+    q_b, dq_b = gap(p, 42, lr_b, sl_b, PA - PB)  # a second gap across (the rotary module's hub)
+    q_ab += q_b
+    dq_ab += dq_b
+    q_gA, dq_gA = gap(p, 34, lr_g, sl_g, PA - P_e)
+    q_gB, dq_gB = gap(p, 34, lr_g, sl_g, PB - P_e)
+    q_sA, q_eA = k.orifice(ka, P_s - PA, p_cr), k.orifice(kr, P_e - PA, p_cr)
+    q_sB, q_eB = k.orifice(kr, P_s - PB, p_cr), k.orifice(ka, P_e - PB, p_cr)
     b_A, db_A = _beta(p, PA)
     b_B, db_B = _beta(p, PB)
-    f[0] = k.eq24(b_A, V_A, Q_A, omega, dV)
-    f[1] = k.eq24(b_B, V_B, Q_B, omega, -dV)
+    f[0], f[1] = k.chamber_rhs(PA, PB, z, v, rise, ret, V0, A, S, kk, omega, P_s, P_e, drag,
+                               q_sA, q_eA, q_sB, q_eB, q_ab, q_gA, q_gB, b_A, b_B)
     if want_jac:
-        dQA = -k.orifice_slope(ka, P_s - PA, p_cr) - k.orifice_slope(kr, P_e - PA, p_cr) - g_ab - g_gA
-        dQB = -k.orifice_slope(kr, P_s - PB, p_cr) - k.orifice_slope(ka, P_e - PB, p_cr) - g_ab - g_gB
-        J[0, 0] = db_A / V_A * (Q_A / omega - dV) + b_A / V_A * dQA / omega
-        J[0, 1] = b_A / V_A * g_ab / omega
-        J[1, 0] = b_B / V_B * g_ab / omega
-        J[1, 1] = db_B / V_B * (Q_B / omega + dV) + b_B / V_B * dQB / omega
+        dq_sA, dq_eA = k.orifice_slope(ka, P_s - PA, p_cr), k.orifice_slope(kr, P_e - PA, p_cr)
+        dq_sB, dq_eB = k.orifice_slope(kr, P_s - PB, p_cr), k.orifice_slope(ka, P_e - PB, p_cr)
+        J[0, 0], J[0, 1], J[1, 0], J[1, 1] = k.chamber_jac(
+            PA, PB, z, v, rise, ret, V0, A, S, kk, omega, P_s, P_e, drag, q_sA, q_eA, q_sB, q_eB, q_ab, q_gA, q_gB,
+            b_A, b_B, dq_sA, dq_eA, dq_sB, dq_eB, dq_ab, dq_gA, dq_gB, db_A, db_B)
 
 
 # --- the integrator -------------------------------------------------------------------------------------------

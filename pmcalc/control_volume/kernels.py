@@ -1,5 +1,5 @@
 """Equation kernels of the compiled solver, GENERATED from pmcalc's sympy objects by
-pmcalc.control_volume.codegen (run tools/generatekernels.py); do not edit by hand."""
+pmcalc.control_volume.codegen (run tools/generate_kernels.py); do not edit by hand."""
 
 import math
 
@@ -96,3 +96,35 @@ def beta_e_slope(P, K_0, K_1, P_e, p_v, x_g0, n_g, K_c):
 def eq24(beta_f, V, Q, omega, dV_dtheta):
     """Eq. (24): dP/dtheta."""
     return (beta_f/V)*(Q/omega - dV_dtheta)
+
+
+@njit(cache=True)
+def chamber_rhs(P_A, P_B, z, v, rise, ret, V0, A, S, k, omega, P_s, P_e, drag, q_sA, q_eA, q_sB, q_eB, q_ab, q_gA, q_gB,
+        b_A, b_B):
+    """Eq. (24) for chambers A and B: (dP_A/dtheta, dP_B/dtheta) (pmcalc.equations.chamber_rhs)."""
+    x_0 = A*v
+    x_1 = 1/omega
+    x_2 = drag*v + q_ab
+    return (
+        b_A*(-x_0 + x_1*(q_eA - q_gA + q_sA - x_2))/(A*z + V0),
+        b_B*(x_0 + x_1*(q_eB - q_gB + q_sB + x_2))/(A*(S - z) + V0),
+    )
+
+
+@njit(cache=True)
+def chamber_jac(P_A, P_B, z, v, rise, ret, V0, A, S, k, omega, P_s, P_e, drag, q_sA, q_eA, q_sB, q_eB, q_ab, q_gA, q_gB,
+        b_A, b_B, dq_sA, dq_eA, dq_sB, dq_eB, dq_ab, dq_gA, dq_gB, db_A, db_B):
+    """The Jacobian of chamber_rhs in (P_A, P_B): (J_AA, J_AB, J_BA, J_BB), by sympy."""
+    x_0 = 1/omega
+    x_1 = 1/(A*z + V0)
+    x_2 = b_A*x_0*x_1
+    x_3 = A*v
+    x_4 = drag*v + q_ab
+    x_5 = 1/(A*(S - z) + V0)
+    x_6 = b_B*x_0*x_5
+    return (
+        db_A*x_1*(x_0*(q_eA - q_gA + q_sA - x_4) - x_3) + x_2*(-dq_ab - dq_eA - dq_gA - dq_sA),
+        dq_ab*x_2,
+        dq_ab*x_6,
+        db_B*x_5*(x_0*(q_eB - q_gB + q_sB + x_4) + x_3) + x_6*(-dq_ab - dq_eB - dq_gB - dq_sB),
+    )

@@ -15,7 +15,7 @@ import math
 import time
 import warnings
 from dataclasses import dataclass, fields, replace
-from functools import cache, cached_property
+from functools import cache, cached_property, partial
 
 import numpy as np
 import pint
@@ -25,9 +25,8 @@ from ..axial_module import AxialModule
 from ..axial_module import design as axial_design
 from ..core.data import Parameter, load_parameters
 from ..core.quantities import arg, count, number, result, speed
-from ..core.symbols import sym
 from ..core.units import Q_, sigfig
-from ..equations import get
+from ..equations import chamber_rhs
 from ..fluid import DrillingMud, fluid_state_si, mud
 from ..kinematics import cam
 from . import codegen, solver
@@ -53,10 +52,10 @@ def _orifice():
 
 
 @cache
-def _eq24():
-    """dP/dtheta = beta_f / V (Q / omega - dV/dtheta), eq. (24), lambdified (math)."""
-    e = get(24).coherent.rhs
-    return sp.lambdify([sym(k) for k in ("beta_f", "V", "Q", "omega", "dV_dtheta")], e, "math")
+def _orifice_value_and_slope():
+    """Eq. (25) signed and regularised as one function (k, dp, p_cr) -> (Q, dQ/d dp), lambdified (math, cse)."""
+    args, q = codegen.orifice()
+    return chamber_rhs.value_and_slope(args, q, args[1])
 
 
 def power_fluid(value):
@@ -288,54 +287,18 @@ class ChamberMotor:
     def system_si(self, op: OperatingPoint):
         """The right-hand side and Jacobian of eq. (24) for both chambers as fast scalar functions
         ``(theta, P) -> dP/dtheta`` and ``(theta, P) -> J``, the operating point bound in."""
-        q_orifice, dq_orifice, _ = _orifice()
-        eq24 = _eq24()
-        kin = self.module.cam.scalar_si()
-        A, S, V0 = self.module.swept_area_si, self.module.cam.stroke_si, self.si.V_0
-        areas = self.ports.scalar()
-        across = [g.scalar(op.rho, op.mu, op.yield_stress) for g in self.across_gaps().values()]
-        gland = self.gaps()["gland"].scalar(op.rho, op.mu, op.yield_stress)
-        beta = op.fluid.scalar()
-        k = self.si.C_d * math.sqrt(2 / op.rho)
-        p_cr, P_s, P_e, omega = self.si.p_cr, op.P_s, op.P_e, op.omega
-        drag = self.drag_si(omega)
-
-        def piston(dp):
-            q = g = 0.0
-            for f in across:
-                dq, dg = f(dp)
-                q, g = q + dq, g + dg
-            return q, g
-
-        def parts(th, P_A, P_B):
-            z, v = kin(th)
-            rise, ret = areas(th)  # supply-A and exhaust-B open on the rise, exhaust-A and supply-B on the return
-            V_A, V_B, dV = V0 + A * z, V0 + A * (S - z), A * v
-            ka, kr = k * rise, k * ret
-            q_ab, g_ab = piston(P_A - P_B)
-            q_ab += drag * v
-            q_gA, g_gA = gland(P_A - P_e)
-            q_gB, g_gB = gland(P_B - P_e)
-            Q_A = q_orifice(ka, P_s - P_A, p_cr) + q_orifice(kr, P_e - P_A, p_cr) - q_ab - q_gA
-            Q_B = q_orifice(kr, P_s - P_B, p_cr) + q_orifice(ka, P_e - P_B, p_cr) + q_ab - q_gB
-            return V_A, V_B, dV, ka, kr, Q_A, Q_B, g_ab, g_gA, g_gB
-
-        def rhs(th, P):
-            P_A, P_B = P
-            V_A, V_B, dV, _, _, Q_A, Q_B, *_ = parts(th, P_A, P_B)
-            return [eq24(beta(P_A)[0], V_A, Q_A, omega, dV), eq24(beta(P_B)[0], V_B, Q_B, omega, -dV)]
-
-        def jac(th, P):
-            P_A, P_B = P
-            V_A, V_B, dV, ka, kr, Q_A, Q_B, g_ab, g_gA, g_gB = parts(th, P_A, P_B)
-            b_A, db_A = beta(P_A)
-            b_B, db_B = beta(P_B)
-            dQA_dA = -dq_orifice(ka, P_s - P_A, p_cr) - dq_orifice(kr, P_e - P_A, p_cr) - g_ab - g_gA
-            dQB_dB = -dq_orifice(kr, P_s - P_B, p_cr) - dq_orifice(ka, P_e - P_B, p_cr) - g_ab - g_gB
-            return [[db_A / V_A * (Q_A / omega - dV) + b_A / V_A * dQA_dA / omega, b_A / V_A * g_ab / omega],
-                    [b_B / V_B * g_ab / omega, db_B / V_B * (Q_B / omega + dV) + b_B / V_B * dQB_dB / omega]]
-
-        return rhs, jac
+        # eq. (24) and its Jacobian for both chambers, built once in sympy (pmcalc.equations.chamber_rhs), the
+        # laws it calls (ports, gaps, gland, the chamber's modulus) as value-and-slope functions
+        gap = (op.rho, op.mu, op.yield_stress)
+        return chamber_rhs.system(
+            kinematics=self.module.cam.scalar_si(), openings=self.ports.scalar(),
+            orifice=partial(_orifice_value_and_slope(), p_cr=self.si.p_cr),
+            orifice_value=partial(_orifice()[0], p_cr=self.si.p_cr),
+            piston_gap=chamber_rhs.summed(g.scalar(*gap) for g in self.across_gaps().values()),
+            gland=self.gaps()["gland"].scalar(*gap), modulus=op.fluid.scalar(),
+            A=self.module.swept_area_si, S=self.module.cam.stroke_si, V0=self.si.V_0,
+            k=self.si.C_d * math.sqrt(2 / op.rho), omega=op.omega, P_s=op.P_s, P_e=op.P_e,
+            drag=self.drag_si(op.omega))
 
     def compiled_si(self, op: OperatingPoint):
         """The parameter array and gap tables of the compiled right-hand side (:mod:`.compiled`): the same

@@ -28,8 +28,13 @@ INSPECT = """async () => {
   const ids = [...document.querySelectorAll('[id]')].map(e => e.id);
   const errors = [...document.querySelectorAll('main .output.traceback, main .output.error, main .stderr')]
     .map(e => e.textContent.slice(0, 200));
+  // code a reader sees without a click (hide-input cells keep theirs in a collapsed toggle)
+  const code = [...document.querySelectorAll('main .cell_input')].filter(e => e.offsetHeight > 0).length;
+  const downloads = [...document.querySelectorAll('main a.pmcalc-download[href], #pmcalc-downloads a[href]')]
+    .map(a => a.href);
+  const tables = [...document.querySelectorAll('main table')].map(t => t.innerText.slice(0, 2000));
   return {images, figures, maths: maths.length, untypeset, prose: prose.innerText, links, ids, errors,
-          title: document.title};
+          title: document.title, code, downloads, tables};
 }"""
 
 
@@ -165,3 +170,33 @@ def test_a_screenshot_of_every_page(site):
     for name, _ in _each(site):
         shot = site["shots"] / (name.replace("/", "_")[:-5] + ".png")
         assert shot.is_file() and shot.stat().st_size > 10_000, shot
+
+
+def test_code_is_collapsed_for_the_reader(site):
+    shown = {name: r["code"] for name, r in _each(site) if r["code"]}
+    assert not shown, f"code cells shown without a click: {shown}"
+
+
+def test_no_test_harness_comment_is_visible(site):
+    bad = [name for name, r in _each(site) if "NBVAL" in r["prose"] or "nbval" in r["prose"].lower().split()]
+    assert not bad, bad
+
+
+def test_the_landing_page_lists_the_chapters_and_the_verdicts(site):
+    intro = site["pages"]["intro.html"]
+    # the ten chapters, in order (the numbers are the ordered list's)
+    titles = ["Drill motor requirements", "The reference PDM", "Piston motors", "The control-volume model",
+              "Verification of the control-volume model", "The rotary piston module", "The motor on a drillstring",
+              "What the assumptions decide", "The rotary module with losses", "Conclusions"]
+    at = [intro["prose"].find(t) for t in titles]
+    assert -1 not in at and at == sorted(at), dict(zip(titles, at, strict=True))
+    assert any("Confirmed" in t and "claim" in t.lower() for t in intro["tables"]), "no verdict table"
+    assert any(link.endswith("downloads.html") for link in intro["links"])
+
+
+def test_the_downloads_resolve(site, book_html):
+    links = {link for _, r in _each(site) for link in r["downloads"]}
+    assert sum("/figures/" in x for x in links) >= 41 and any("/tables/" in x for x in links)
+    base = site["base"]
+    missing = [x for x in links if not (book_html / x[len(base):].split("#")[0]).is_file()]
+    assert not missing, missing[:5]
