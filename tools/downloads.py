@@ -80,6 +80,15 @@ def collect(executed: Path, fonts: dict | None = None):
                     table = markdown_table("".join(data["text/markdown"]))
                     if table:
                         tables.append(table)
+        # myst-nb keeps what a chapter glues (the spec sheets' and the conclusions' figures) beside it
+        glued_file = nb_path.with_suffix(".glue.json")
+        if glued_file.is_file():
+            for key, output in json.loads(glued_file.read_text()).items():
+                data = output.get("data", {}) if isinstance(output, dict) else {}
+                if "text/csv" in data:
+                    figures[key] = "".join(data["text/csv"])
+                if fonts is not None and FONTS in data:
+                    fonts[key] = {"chapter": nb_path.stem, **readable(data[FONTS])}
         out[nb_path.stem] = (figures, tables)
     return out
 
@@ -90,7 +99,9 @@ def inject(page: Path, figures: dict, tables: list, prefix: str):
     text = re.sub(rf' ?<a class="{MARK}[^"]*" href="[^"]*">[^<]*</a>', "", text)
     for name in figures:
         link = f' <a class="{MARK} reference download" href="{prefix}figures/{name}.csv">data (CSV)</a>'
-        m = re.search(rf'id="{re.escape(name)}"', text)
+        # a glued figure's key names its figure with "-figure" after it (fig-headline-figure: fig-headline)
+        m = (re.search(rf'id="{re.escape(name)}"', text)
+             or re.search(rf'id="{re.escape(name.removesuffix("-figure"))}"', text))
         if m:
             cap = text.find("</figcaption>", m.end())
             if cap != -1:
