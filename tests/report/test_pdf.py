@@ -42,8 +42,14 @@ def html_pages(request):
     path = request.config.getoption("--book-html")
     if path is None:
         pytest.skip("no --book-html given (make test builds the book and passes it)")
-    return {doc: BeautifulSoup((Path(path) / f"{doc}.html").read_text(encoding="utf-8"), "html.parser")
-            .find("article", class_="bd-article") for doc in _toc_docs()}
+    out = {}
+    for doc in _toc_docs():
+        article = BeautifulSoup((Path(path) / f"{doc}.html").read_text(encoding="utf-8"), "html.parser").find(
+            "article", class_="bd-article")
+        for link in article.select("a.pmcalc-download"):  # the downloads' links are for the screen (print.css)
+            link.decompose()
+        out[doc] = article
+    return out
 
 
 @pytest.fixture(scope="module")
@@ -127,14 +133,13 @@ def test_the_outline_names_every_page_of_the_table_of_contents_in_order(pdf, htm
 
 def test_the_contents_give_each_chapters_page(pdf):
     # the contents' page numbers are the footer's numbers of the pages the outline points at
-    contents = pdf["pages"][pdf["outline"][1]["page"]]["plain"]
+    # the contents' pages: from its own to the one before the first entry's
+    first, after = pdf["outline"][1]["page"], pdf["outline"][2]["page"]
+    lines = [ln for page in pdf["pages"][first:after] for ln in page["plain"].splitlines()]
     for item in pdf["outline"][2:]:
         number = pdf["pages"][item["page"]]["number"]
-        line = next((ln for ln in contents.splitlines() if _squash(item["title"])[:25] in _squash(ln)), None)
-        if line is None:  # the contents run over a page: look on the next
-            contents += pdf["pages"][pdf["outline"][1]["page"] + 1]["plain"]
-            line = next(ln for ln in contents.splitlines() if _squash(item["title"])[:25] in _squash(ln))
-        assert line.strip().endswith(str(number)), (item["title"], line, number)
+        line = next(ln for ln in lines if _squash(ln).startswith(_squash(item["title"])[:25]))
+        assert line.strip().endswith(f" {number}"), (item["title"], line, number)
 
 
 def test_each_chapter_starts_on_the_page_its_bookmark_points_at(pdf):
