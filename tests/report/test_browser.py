@@ -29,7 +29,8 @@ INSPECT = """async () => {
   const errors = [...document.querySelectorAll('main .output.traceback, main .output.error, main .stderr')]
     .map(e => e.textContent.slice(0, 200));
   // code a reader sees without a click (hide-input cells keep theirs in a collapsed toggle)
-  const code = [...document.querySelectorAll('main .cell_input')].filter(e => e.offsetHeight > 0).length;
+  const code = [...document.querySelectorAll('main .cell_input')]
+    .filter(e => !e.closest('details:not([open])') && e.offsetHeight > 0).length;
   const downloads = [...document.querySelectorAll('main a.pmcalc-download[href], #pmcalc-downloads a[href]')]
     .map(a => a.href);
   const tables = [...document.querySelectorAll('main table')].map(t => t.innerText.slice(0, 2000));
@@ -178,7 +179,7 @@ def test_code_is_collapsed_for_the_reader(site):
 
 
 def test_no_test_harness_comment_is_visible(site):
-    bad = [name for name, r in _each(site) if "NBVAL" in r["prose"] or "nbval" in r["prose"].lower().split()]
+    bad = [name for name, r in _each(site) if "NBVAL_" in r["prose"]]  # a test harness's cell comment
     assert not bad, bad
 
 

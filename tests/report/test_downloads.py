@@ -103,5 +103,6 @@ def test_the_built_books_downloads_resolve(book_html):
         for href in re.findall(r'class="pmcalc-download[^"]*" href="([^"]+)"', page.read_text(encoding="utf-8")):
             assert (page.parent / href).resolve().is_file(), (page.name, href)
     one = next((book_html / "_downloads/pmcalc/figures").glob("*.csv"))
-    rows = list(csv.reader(one.open()))
+    with one.open() as f:
+        rows = list(csv.reader(f))
     assert rows[0] == list(downloads.COLUMNS) and len(rows) > 1
