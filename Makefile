@@ -44,7 +44,7 @@ lab: $(STAMP) $(LAB_SETTINGS)
 
 ## unit: pytest on pmcalc (unit, property, doctests) and nbval on the chapters
 unit: $(STAMP) $(LAB_SETTINGS)
-	$(PY) -m pytest tests pmcalc chapters --doctest-modules --nbval --nbval-current-env \
+	$(PY) -m pytest -p tools.nbval_outputs tests pmcalc chapters --doctest-modules --nbval --nbval-current-env \
 		--nbval-sanitize-with tests/nbval_sanitize.cfg --book-html _build/html \
 		--book-pdf _build/pdf/piston-motor-report.pdf
 

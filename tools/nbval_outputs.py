@@ -1,7 +1,7 @@
-"""nbval's settings for the chapters: a glued figure's image (myst-nb's record of it) is not compared, as nbval
-compares no plain figure's PNG either, nor a figure's data for the downloads (pmcalc.report.downloads). The stored
-chapters keep text outputs only (tools/execute_notebooks.py); the printed summary beside each figure is what nbval
-holds to the code."""
+"""A pytest plugin of nbval's settings for the chapters (``make unit`` loads it: ``-p tools.nbval_outputs``): a glued
+figure's image (myst-nb's record of it) is not compared, as nbval compares no plain figure's PNG either, nor a
+figure's data for the downloads (pmcalc.report.downloads). The stored chapters keep text outputs only
+(tools/execute_notebooks.py); the printed summary beside each figure is what nbval holds to the code."""
 
 import nbval.plugin
 
