@@ -487,24 +487,11 @@ class Replicated:
             count += int(keep.sum()) * len(self.studies)
         return hits / count if count else math.nan
 
-    def wide(self, threshold: float = WIDE_SHARE, floor: float = INDEX_FLOOR) -> list[tuple]:
-        """The indices whose interval is wide (:func:`wide`)."""
-        return wide(self.record(), threshold, floor)
-
-    def record(self) -> dict:
-        """As :meth:`SobolResult.record`, the intervals those of the replicates' mean."""
-        lists = lambda d: {o: [float(x) for x in v] for o, v in d.items()}  # noqa: E731
-        return {"names": list(self.names), "first": lists(self.first), "total": lists(self.total),
-                "first_conf": lists(self.first_conf), "total_conf": lists(self.total_conf)}
-
-    def ranking(self, output: str) -> list[tuple[str, float]]:
-        """The parameters by their total index on ``output``, largest first."""
-        order = np.argsort(self.total[output])[::-1]
-        return [(self.names[i], float(self.total[output][i])) for i in order]
-
-    def percentiles(self, output: str, q=(5, 95)) -> np.ndarray:
-        """Percentiles of an output over every replicate's samples."""
-        return np.nanpercentile(self.outputs[output], q)
+    # the same readings as one study's, of the replicates' mean and its interval (one code for both)
+    wide = SobolResult.wide
+    record = SobolResult.record
+    ranking = SobolResult.ranking
+    percentiles = SobolResult.percentiles
 
 
 def replicated(function, parameters: dict, samples: int, replicates: int = 4, *, seed: int = 0, store=None,
