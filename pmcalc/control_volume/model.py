@@ -134,7 +134,7 @@ class OperatingPoint:
     mu: float  # viscosity at the mean pressure
     vapour_pressure: float
     fluid: ChamberFluid  # the chamber's stiffness at its own pressure
-    mean_bulk_modulus: float  # beta_e at the mean pressure (reported; the old model's constant modulus)
+    mean_bulk_modulus: float  # beta_e at the mean pressure (reported: the modulus a constant-modulus model would take)
     sound_speed: float  # in the liquid at the mean pressure: the ports' jets are incompressible while far below it
     yield_stress: float = 0.0  # a drilling mud's Bingham yield stress (Pa); water's is zero
 
