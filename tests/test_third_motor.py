@@ -82,3 +82,16 @@ def test_the_motors_are_built_and_changed_the_same_way(kind):
     fewer = model.with_(harmonics=2)
     assert fewer.module.cam.harmonics == 2 and fewer.module is not model.module
     assert isinstance(fewer.module, ChamberDrive)
+
+
+def test_the_readme_shows_the_third_motor_in_ten_lines():
+    """The README's example of a third motor (run by tests/test_readme.py) is ten lines: a drive and its solve."""
+    import re
+    from pathlib import Path
+
+    text = (Path(__file__).resolve().parents[1] / "README.md").read_text(encoding="utf-8")
+    section = text[text.index("### A third motor"):]
+    block = re.search(r"```python\n(.*?)```", section, re.S).group(1)
+    lines = [line for line in block.splitlines() if line.strip()]
+    assert len(lines) <= 10, f"the README's third motor takes {len(lines)} lines"
+    assert "DriveMotor.from_data(" in block and "def cam_force_si" in block
