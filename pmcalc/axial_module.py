@@ -44,7 +44,7 @@ from scipy import integrate
 
 from . import forces
 from .core.data import Parameter, load_parameters, with_overrides
-from .core.quantities import angle, arg, count, result, speed, twin
+from .core.quantities import angle, arg, count, result, speed, twin, twin_property
 from .core.quantities import friction as friction_coefficient
 from .core.units import Q_, sigfig
 from .equations import relation
@@ -219,10 +219,9 @@ class AxialModule:
         return float(relation(mean_torque_relation, "T_bar")(D_p=self.displacement_si, p_1=dp, p_2=0.0))
 
     # -- public ------------------------------------------------------------------------------------
-    @property
+    @twin_property("displacement_si", "D_p")
     def displacement(self):
         """Ideal displacement per revolution, D = 2 m A_p S (in**3/rev)."""
-        return result(self.displacement_si, "D_p")
 
     @twin("ideal_mean_torque_si", "T_bar", differential_pressure="Delta_p_m")
     def ideal_mean_torque(self, differential_pressure):
@@ -311,10 +310,9 @@ class Motor:
         """The rotor angle by which each module's cam is turned (rad)."""
         return np.arange(self.modules) * (math.pi / self.module.cam.harmonics) / self.modules
 
-    @property
+    @twin_property("phases_si", "theta")
     def phases(self):
         """The rotor angle by which each module's cam is turned (deg)."""
-        return Q_(self.phases_si, "rad").to("deg")
 
     @property
     def displacement(self):

@@ -30,7 +30,7 @@ from scipy.optimize import brentq
 
 from .core import quantities
 from .core.data import Parameter, load_parameters, with_overrides
-from .core.quantities import arg, result
+from .core.quantities import arg, result, twin
 from .core.units import Q_
 
 __all__ = ["Drillstring", "Section", "design", "resonances", "resonances_si", "uniform_frequencies_si"]
@@ -40,6 +40,16 @@ __all__ = ["Drillstring", "Section", "design", "resonances", "resonances_si", "u
 def design() -> dict[str, Parameter]:
     """The string of ``data/drillstring.toml`` (cached)."""
     return load_parameters("drillstring.toml")
+
+
+def _mode_count(value, name="count") -> int:
+    """int >= 1, the number of modes"""
+    return quantities.count(value, name, ", the number of modes")
+
+
+def _element_length(value, name="element_length") -> float:
+    """Quantity (ft) or None, the longest finite element (each section's own count, at least 4); None: 10 m"""
+    return 10.0 if value is None else float(arg(value, name, "L_s"))
 
 
 @dataclass(frozen=True)
@@ -169,16 +179,17 @@ class Drillstring:
         w2 = eigh(K, M, eigvals_only=True, subset_by_index=[0, n - 1])
         return np.sqrt(w2) / (2 * math.pi)
 
+    @twin("natural_frequencies_si", "f_n", count=_mode_count, element_length=_element_length)
     def natural_frequencies(self, count: int = 5, element_length=None) -> pint.Quantity:
         """The lowest ``count`` torsional natural frequencies (Hz) of the string, its top held.
 
+        Examples
+        --------
         >>> from pmcalc import drillstring
         >>> f = drillstring.Drillstring.from_data().natural_frequencies(3)
         >>> [round(float(x), 3) for x in f.to("Hz").m]
         [0.496, 1.501, 2.534]
         """
-        h = 10.0 if element_length is None else float(arg(element_length, "element_length", "L_s"))
-        return result(self.natural_frequencies_si(count, h), "f_n")
 
 
 def uniform_frequencies_si(section: SectionSI, bottom_inertia: float, count: int = 5) -> np.ndarray:

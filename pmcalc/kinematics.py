@@ -37,7 +37,7 @@ from functools import cache
 import numpy as np
 import sympy as sp
 
-from .core.quantities import angle, arg, count, speed, twin
+from .core.quantities import angle, arg, count, speed, twin, twin_property
 from .core.symbols import sym
 from .core.units import Q_
 from .equations import numeric
@@ -101,15 +101,13 @@ class CamLaw:
         """2 m S: the piston's travel in one revolution (in)."""
         return Q_(2 * self._harmonics * self._stroke_si, "m").to("in")
 
-    @property
+    @twin_property("stroke_si", "S")
     def stroke(self):
         """S (in)."""
-        return Q_(self.stroke_si, "m").to("in")
 
-    @property
+    @twin_property("radius_si", "r")
     def radius(self):
         """r, the radius of the ball contact on the cam (in)."""
-        return Q_(self.radius_si, "m").to("in")
 
     @property
     def rise_angle(self):
@@ -197,10 +195,9 @@ class CamLaw:
         """d2z/dt2 = a omega^2 at a constant rotary speed (in/s**2), the z-double-dot of eq. (10)."""
         return Q_(self.acceleration_si(angle(theta)) * speed(rotary_speed) ** 2, "m/s**2").to("in/s**2")
 
-    @property
+    @twin_property("peak_velocity_si", "v")
     def peak_velocity(self):
         """The largest |dz/dtheta| (in/rad)."""
-        return Q_(self.peak_velocity_si(), "m/rad").to("in/rad")
 
     def peak_velocity_in_time(self, rotary_speed):
         """The largest |dz/dt| at a constant rotary speed (in/s)."""
@@ -210,10 +207,9 @@ class CamLaw:
         """The largest |d2z/dt2| at a constant rotary speed (in/s**2)."""
         return Q_(self.peak_acceleration_si() * speed(rotary_speed) ** 2, "m/s**2").to("in/s**2")
 
-    @property
+    @twin_property("peak_acceleration_si", "a")
     def peak_acceleration(self):
         """The largest |d2z/dtheta2| (in/rad**2)."""
-        return Q_(self.peak_acceleration_si(), "m/rad**2").to("in/rad**2")
 
     @property
     def max_pressure_angle(self):

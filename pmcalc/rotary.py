@@ -39,7 +39,7 @@ import sympy as sp
 from . import requirements as req
 from .axial_module import AT_REST, AxialModule, Motor, grid_si
 from .core.data import Parameter, load_parameters, with_overrides
-from .core.quantities import angle, arg, count, number, result, speed, twin
+from .core.quantities import angle, arg, count, number, result, speed, speed_result, twin, twin_property
 from .core.quantities import friction as friction_coefficient
 from .core.quantities import speed as speed_arg  # the class below has a method named speed
 from .core.symbols import sym
@@ -260,18 +260,17 @@ class RotaryModule:
     def chambers(self) -> int:
         return 2 * self.blades
 
-    @property
+    @twin_property("stroke_limit_si", "alpha_max")
     def stroke_limit(self):
         """alpha_max, the stroke the blades and vanes leave (deg)."""
-        return Q_(self.stroke_limit_si, "rad").to("deg")
 
-    @property
+    @twin_property("blade_area_si", "A_b")
     def blade_area(self):
-        return result(self.blade_area_si, "A_b")
+        """A_b = (r_2 - r_1) L_b: a blade spans the annulus radially over its axial length (in**2)."""
 
-    @property
+    @twin_property("pressure_centroid_si", "r_b_blade")
     def pressure_centroid(self):
-        return result(self.pressure_centroid_si, "r_b_blade")
+        """r_b = (r_1 + r_2) / 2: the uniform pressure on a blade acts at mid-radius (in)."""
 
     @property
     def sector_area(self):
@@ -285,19 +284,17 @@ class RotaryModule:
     def total_area(self):
         return result(self._eval(eq.total_area, "alpha", "n_b", "r_1", "r_2"), "A_t")
 
-    @property
+    @twin_property("total_volume_si", "V_T")
     def total_volume(self):
-        return result(self.total_volume_si, "V_T")
+        """V_T = A_t L_b: the volume all blades sweep in one stroke (in**3)."""
 
-    @property
+    @twin_property("displacement_si", "D_p")
     def displacement(self):
         """D = 2 n V_T (in**3/rev)."""
-        return result(self.displacement_si, "D_p")
 
-    @property
+    @twin_property("ring_stroke_si", "S")
     def ring_stroke(self):
-        """S (in): the harmonic drive's amplitude."""
-        return Q_(self.ring_stroke_si, "m").to("in")
+        """S = r_ps tan(lambda) alpha (in): the harmonic drive's amplitude."""
 
     # The cam, the ring's module and eta_hd are built once per module (a frozen dataclass: with_ makes a new one),
     # not on every call of the torque and the block gains.
@@ -333,10 +330,9 @@ class RotaryModule:
         return self.blades * self.blade_area_si * self.pressure_centroid_si * ring / (si["r_ps"] * math.tan(
             si["lambda_ps"]))
 
+    @twin("speed_si", speed_result, flow_rate=("Q", {"low": 0.0, "low_inclusive": True}))
     def speed(self, flow_rate):
         """The mean rotor speed at a flow rate, Q / D (rpm)."""
-        q = arg(flow_rate, "flow_rate", "Q", low=0.0, low_inclusive=True)
-        return Q_(self.speed_si(q), "rad/s").to("rpm")
 
     @twin("flow_at_si", "Q", theta=angle, rotary_speed=speed_arg)
     def flow_at(self, theta, rotary_speed):
@@ -351,10 +347,10 @@ class RotaryModule:
         """The rotor torque (N m) at rotor angles th (rad), eqs. (11)-(15) with the ring's force."""
         return self.ring_module.torque_si(th, dp, omega)
 
+    # The quadrature takes one differential pressure at a time: pointwise.
+    @twin("torque_si", "T_bar", pointwise=True, differential_pressure="Delta_p_m", rotary_speed=speed_arg)
     def torque(self, differential_pressure, rotary_speed=AT_REST):
         """The mean rotor torque over a revolution at a differential pressure (ft*lbf)."""
-        dp = arg(differential_pressure, "differential_pressure", "Delta_p_m")
-        return result(np.vectorize(lambda p: self.torque_si(p, float(speed(rotary_speed))))(dp), "T_bar")
 
     @twin("torque_at_si", "T_r", theta=angle, differential_pressure="Delta_p_m", rotary_speed=speed_arg)
     def torque_at(self, theta, differential_pressure, rotary_speed=AT_REST):

@@ -23,7 +23,7 @@ import pint
 
 from . import forces
 from .axial_module import GRID, TorqueStats, design
-from .core.quantities import angle, arg, count, number, result
+from .core.quantities import angle, arg, count, number, result, twin, twin_property
 from .core.units import Q_
 from .equations import relation
 from .equations.axial import mean_torque_relation
@@ -101,20 +101,17 @@ class SwashPlateMotor:
         """To a piston the plate is a one-harmonic barrel cam of this stroke at the pitch radius."""
         return HarmonicCam(Q_(self.stroke_si, "m"), self.pitch_radius, 1)
 
-    @property
+    @twin_property("piston_area_si", "A_p")
     def piston_area(self):
         """pi d_p^2 / 4 (in**2)."""
-        return result(self.piston_area_si, "A_p")
 
-    @property
+    @twin_property("stroke_si", "S")
     def stroke(self):
         """S = 2 R_s tan(alpha_b) (in)."""
-        return Q_(self.stroke_si, "m").to("in")
 
-    @property
+    @twin_property("displacement_si", "D_p")
     def displacement(self):
         """D_p = n_p (pi/4) d_p^2 S per revolution (single-acting pistons), in**3/rev."""
-        return result(self.displacement_si, "D_p")
 
     def ideal_mean_torque(self, differential_pressure):
         """dp D / (2 pi) (ft*lbf), the mean the pistons' torques integrate to (derived by sympy)."""
@@ -134,15 +131,13 @@ class SwashPlateMotor:
         """The barrel torque (N m), the sum over the pistons."""
         return self.piston_torque_si(th, dp).sum(axis=0)
 
+    @twin("piston_torque_si", "T_r", theta=angle, differential_pressure="Delta_p_m")
     def piston_torque(self, theta, differential_pressure):
         """Each piston's torque at the barrel angles ``theta`` (ft*lbf; rows are pistons)."""
-        dp = arg(differential_pressure, "differential_pressure", "Delta_p_m")
-        return result(self.piston_torque_si(angle(theta), dp), "T_r")
 
+    @twin("torque_si", "T_r", theta=angle, differential_pressure="Delta_p_m")
     def torque(self, theta, differential_pressure):
         """The barrel torque, the sum over the pistons on the pressure side (ft*lbf)."""
-        dp = arg(differential_pressure, "differential_pressure", "Delta_p_m")
-        return result(self.torque_si(angle(theta), dp), "T_r")
 
     def stats(self, differential_pressure) -> TorqueStats:
         """Mean (uniform periodic grid: exact for this trigonometric torque), minimum and maximum over a revolution."""

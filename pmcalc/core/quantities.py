@@ -150,7 +150,7 @@ def _range_text(meta, narrow: dict) -> str:
     return f"{lo}, {hi}" + (f" {label(meta.unit)}" if meta.unit else "")
 
 
-def twin(si_function, returns: str, **parameters):
+def twin(si_function, returns, *, pointwise: bool = False, **parameters):
     """A decorator that generates a quantity function (or method) from its SI twin and the symbol table.
 
     The decorated function is a stub: its signature (names, defaults, keyword-only markers) and its docstring
@@ -159,14 +159,22 @@ def twin(si_function, returns: str, **parameters):
     narrow it as :func:`arg` does), or by a converter (``name=callable``, taking the value and the parameter's name
     and returning SI floats; its docstring's first line describes it). The SI twin is called with the converted
     arguments, by keyword where its parameters are named for the symbols, else in the stub's order (a method's twin,
-    named by ``si_function`` as a string, on ``self``) and its result returned as a quantity of symbol ``returns``
-    (:func:`result`). A numpydoc ``Parameters`` and ``Returns`` block, with each symbol's meaning, unit and valid
-    range, is generated into the docstring, after its summary: units are written once, in the symbol table.
+    named by ``si_function`` as a string, on ``self``; a stub without parameters may name an SI attribute or
+    property, read rather than called: see :func:`twin_property`) and its result returned as a quantity of symbol
+    ``returns`` (:func:`result`), or through ``returns`` if it is a callable (the SI result in, the quantity out;
+    its docstring's first line describes it, as :func:`speed_result` does). ``pointwise``: the SI twin takes scalars
+    only (a quadrature, a cached state), so it is called at each point of the broadcast arguments (numpy's
+    ``vectorize``) and the results gathered into an array of their shape.
+
+    A numpydoc ``Parameters`` block (where the stub has parameters) and a ``Returns`` block, with each symbol's
+    meaning, unit and valid range, is generated into the docstring, after its summary: units are written once, in
+    the symbol table.
 
     This is what :mod:`fluids` does with its units wrapper (Bell, fluids.units), here from pmcalc's own symbols.
     """
     import functools
     import inspect
+    import re
 
     from .units import label
 
@@ -179,7 +187,7 @@ def twin(si_function, returns: str, **parameters):
         unknown = [p for p in parameters if p not in params]
         if missing or unknown:
             raise TypeError(f"twin of {stub.__qualname__}: no converter for {missing}, no parameter {unknown}")
-        converters, lines = {}, ["", "Parameters", "----------"]
+        converters, lines = {}, ["", "Parameters", "----------"] if params else []
         for p in params:
             spec = parameters[p]
             default = sig.parameters[p].default
@@ -194,13 +202,17 @@ def twin(si_function, returns: str, **parameters):
             converters[p] = functools.partial(_convert, key=key, narrow=narrow)
             kind = f"Quantity ({label(meta.unit)})" if meta.unit else "float"
             lines += [f"{p} : {kind}{tail}", f"    {meta.meaning} ({key}), valid {_range_text(meta, narrow)}"]
-        out = info(returns)
-        lines += ["", "Returns", "-------", f"Quantity ({label(out.unit)})" if out.unit else "float",
-                  f"    {out.meaning} ({returns})"]
+        if callable(returns):
+            doc = (inspect.getdoc(returns) or "").splitlines()
+            lines += ["", "Returns", "-------", doc[0] if doc else "Quantity"]
+            convert_out = returns
+        else:
+            out = info(returns)
+            lines += ["", "Returns", "-------", f"Quantity ({label(out.unit)})" if out.unit else "float",
+                      f"    {out.meaning} ({returns})"]
+            convert_out = functools.partial(result, key=returns)
         doc = inspect.getdoc(stub) or ""
         # numpydoc's order: the summary and its description, then Parameters and Returns, then the other sections
-        import re
-
         found = re.search(r"^(References|Examples|Notes|See Also|Raises)\n-{3,}$", doc, flags=re.M)
         head, rest = (doc[:found.start()].rstrip("\n"), doc[found.start():]) if found else (doc.rstrip("\n"), "")
         block = "\n".join(lines)
@@ -212,6 +224,14 @@ def twin(si_function, returns: str, **parameters):
         si_names = set() if method else set(inspect.signature(si_function).parameters)
         by_keyword = not method and all(k in si_names for k in keys)
 
+        def si_by_keyword(*values):
+            return si_function(**dict(zip(keys, values, strict=True)))
+
+        def call(core, values):
+            if pointwise:
+                return np.vectorize(core, otypes=[float])(*values)
+            return core(*values)
+
         @functools.wraps(stub)
         def wrapper(*args, **kwargs):
             bound = sig.bind(*args, **kwargs)
@@ -219,16 +239,37 @@ def twin(si_function, returns: str, **parameters):
             values = [converters[p](bound.arguments[p], p) for p in params]
             if method:
                 core = getattr(bound.arguments["self"], si_function)
-                return result(core(*values), returns)
-            if by_keyword:
-                return result(si_function(**dict(zip(keys, values, strict=True))), returns)
-            return result(si_function(*values), returns)
+                # A property's twin may be an SI attribute (a number or an array, read) or a method (called).
+                if not params and not callable(core):
+                    return convert_out(core)
+                return convert_out(call(core, values))
+            return convert_out(call(si_by_keyword if by_keyword else si_function, values))
 
-        wrapper.__doc__ = head + "\n" + block + ("\n\n" + rest if rest else "")
+        wrapper.__doc__ = head + ("\n" + block if block else "") + ("\n\n" + rest if rest else "")
         wrapper.__twin_of__ = si_function if isinstance(si_function, str) else si_function.__name__
         return wrapper
 
     return decorate
+
+
+def twin_property(si_name: str, returns):
+    """A property generated by :func:`twin` from the SI member ``si_name`` (an attribute, a property or a method
+    called without arguments) and the symbol ``returns``: ``@twin_property("stroke_si", "S")`` over a stub
+    ``def stroke(self)`` whose docstring (summary, equation) is kept, a numpydoc ``Returns`` block generated."""
+    def decorate(stub):
+        return property(twin(si_name, returns)(stub))
+
+    return decorate
+
+
+def speed_result(omega):
+    """Quantity (rpm): rotary speed (N_m), of a rotor speed omega computed in rad/s
+
+    The inverse of :func:`speed` at the boundary: SI cores that turn a flow into a rotor speed work in rad/s
+    (omega = 2 pi N_m), the report shows N_m's unit.
+    """
+    x = np.asarray(omega, dtype=float)
+    return Q_(x.item() if x.ndim == 0 else x, "rad/s").to(info("N_m").unit)
 
 
 def _convert(value, name, *, key, narrow):

@@ -44,7 +44,7 @@ import numpy as np
 import pint
 from CoolProp import CoolProp as _cp
 
-from ..core.quantities import arg, result
+from ..core.quantities import arg, result, twin
 from ..core.symbols import info
 from ..core.units import Q_, require_range, sigfig, to_magnitude
 
@@ -272,11 +272,11 @@ def water_si(T, p) -> WaterSI:
 
 
 def _temperature(value, name: str = "temperature"):
-    """A temperature quantity as K, inside [0, 370] degC, the message in degC.
+    """Quantity (°C), temperature of the water (T_f), valid [0, 370] °C: the liquid below the critical point
 
-    Through :func:`pmcalc.core.units.to_magnitude` and :func:`~pmcalc.core.units.require_range`
-    (what :func:`pmcalc.core.quantities.arg` does) because arg's message scales the
-    offset unit degC as if it were a factor.
+    The temperature as K, the message in degC. Through :func:`pmcalc.core.units.to_magnitude` and
+    :func:`~pmcalc.core.units.require_range` (what :func:`pmcalc.core.quantities.arg` does) because arg's message
+    scales the offset unit degC as if it were a factor.
     """
     meta = info("T_f")
     T = to_magnitude(value, name, meta.si, meta.unit, meaning=f"T_f, {meta.meaning}")
@@ -308,19 +308,13 @@ def _boiling(p, T, p_sat, name: str = "pressure"):
             f"(flash); the absolute pressure must exceed the vapour pressure")
 
 
+# One state at a time (CoolProp's saturation solve, cached per temperature): pointwise over arrays.
+@twin(vapour_pressure_si, "p_v", pointwise=True, temperature=_temperature)
 def vapour_pressure(temperature):
     """Vapour (saturation) pressure of water: below it liquid water boils.
 
     IAPWS-95's saturation line (the Maxwell criterion, solved by CoolProp;
-    IAPWS-97's below the triple point, 0.01 degC). Arrays broadcast.
-
-    Parameters
-    ----------
-    temperature : Quantity, temperature, 0 to 370 degC
-
-    Returns
-    -------
-    Quantity in psi (absolute)
+    IAPWS-97's below the triple point, 0.01 degC). Arrays broadcast. The pressure is absolute.
 
     References
     ----------
@@ -337,9 +331,6 @@ def vapour_pressure(temperature):
     >>> round(vapour_pressure(Q_(100, "degC")).to("kPa").m, 2)
     101.42
     """
-    T = _temperature(temperature)
-    p_sat = np.vectorize(vapour_pressure_si, otypes=[float])(T)
-    return result(p_sat, "p_v")
 
 
 def water(temperature, pressure):
