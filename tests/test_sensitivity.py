@@ -38,11 +38,17 @@ def test_the_sensitivity_file_is_computed_from_the_current_data(studies):
     assert {label.split(",")[0] for label in studies} == {"axial", "rotary"}
     for label, record in studies.items():
         kind = "rotary" if label.startswith("rotary") else "axial"
-        assert record["inputs_hash"] == sensitivity.inputs_hash(kind, record["samples"], 0), (
+        assert record["inputs_hash"] == sensitivity.inputs_hash(kind, record["samples"], 0, record["replicates"]), (
             f"data/sensitivity.json's {label!r} is stale: run .venv/bin/python tools/sensitivity_study.py")
         names = list(sensitivity.axial_parameters() if kind == "axial" else sensitivity.rotary_parameters())
         assert record["names"] == names
-        assert record["evaluations"] == record["samples"] * (len(names) + 2)
+        assert record["replicates"] >= 2  # the intervals are the replicates' (pmcalc.uncertainty.replicated)
+        assert record["evaluations"] == record["replicates"] * record["samples"] * (len(names) + 2)
+        # the bootstrap of one study against its replicates' spread (the report quotes the replicates'): wider on
+        # the median output, and it holds the replicates' mean at least at its nominal rate
+        ratios = [v for kind in ("first", "total") for v in record["bootstrap_ratio"][kind].values() if v == v]
+        assert sorted(ratios)[len(ratios) // 2] > 1
+        assert min(record["bootstrap_coverage"].values()) >= 0.95
 
 
 def test_the_synthesis_file_is_computed_from_the_current_data():
