@@ -24,7 +24,7 @@ from ...cam_design import RATIOS, PreferredRatio, RatioSweep
 from ...core.units import Q_, sigfig
 from ...kinematics import LAWS, CamLaw, cam, law_title
 from ..tables import markdown
-from .common import deg_axis
+from .common import deg_axis, figure, legend_below, legend_beside, legend_in, styled
 
 HARMONICS = (1, 2, 3)
 _STYLE = {1: ":", 2: "-", 3: "--"}
@@ -36,9 +36,13 @@ def _theta(points: int = 721):
 
 # --- Figure 8 -----------------------------------------------------------------------------------
 
+@styled
 def draw_barrel_cam(design_cam: CamLaw, fig=None):
-    """(a) The track unrolled, z against rotor angle, for m = 1, 2, 3; (b) the design cam in 3-D."""
-    fig = fig or plt.figure(figsize=(11, 4.6))
+    """(a) The track unrolled, z against rotor angle, for m = 1, 2, 3 (the legend under it); (b) the design cam in
+    3-D."""
+    from matplotlib.ticker import MaxNLocator
+
+    fig = fig or figure(3.9)
     ax = fig.add_subplot(1, 2, 1)
     th = _theta()
     for m in HARMONICS:
@@ -47,7 +51,6 @@ def draw_barrel_cam(design_cam: CamLaw, fig=None):
     deg_axis(ax)
     ax.set(xlabel=r"rotor angle $\theta$ [deg]", ylabel="piston displacement $z$ [in]",
            title=f"(a) track unrolled, S = {sigfig(design_cam.stroke.to('in').m)} in")
-    ax.legend(fontsize=8, loc="lower right")
 
     ax3 = fig.add_subplot(1, 2, 2, projection="3d")
     r = design_cam.radius.to("in").m
@@ -64,7 +67,10 @@ def draw_barrel_cam(design_cam: CamLaw, fig=None):
     ax3.set(xlabel="x [in]", ylabel="y [in]", zlabel="z [in]",
             title=f"(b) barrel cam, m = {design_cam.harmonics}, r = {sigfig(r)} in")
     ax3.set_box_aspect((1, 1, 1.8 * s / (2 * r)))
+    for axis in (ax3.xaxis, ax3.yaxis, ax3.zaxis):  # few ticks, so that their labels do not run together
+        axis.set_major_locator(MaxNLocator(3))
     fig.tight_layout()
+    legend_beside(ax, side="below", ncol=2)
     return fig
 
 
@@ -89,9 +95,11 @@ _PANELS = (("displacement", "in", "$z$ [in]"), ("velocity", "in/rad", r"$v = dz/
            ("pressure_angle", "deg", r"pressure angle $\phi$ [deg]"))
 
 
+@styled
 def draw_laws(stroke, radius, harmonics, fig=None):
-    """z, v, a and phi against rotor angle for the three laws at one stroke, radius and m."""
-    fig = fig or plt.figure(figsize=(11, 7))
+    """z, v, a and phi against rotor angle for the three laws at one stroke, radius and m; the laws' legend under
+    the panels."""
+    fig = fig or figure(6.0)
     axes = fig.subplots(2, 2, sharex=True).ravel()
     th = _theta(1441)
     for law in LAWS:
@@ -105,9 +113,8 @@ def draw_laws(stroke, radius, harmonics, fig=None):
         ax.axhline(0, color="0.4", lw=0.6)
     for ax in axes[2:]:
         ax.set_xlabel(r"rotor angle $\theta$ [deg]")
-    axes[0].legend(fontsize=8)
     fig.suptitle(f"S = {sigfig(stroke.to('in').m)} in, r = {sigfig(radius.to('in').m)} in, m = {harmonics}")
-    fig.tight_layout()
+    legend_below(fig, *axes[0].get_legend_handles_labels(), ncol=3)
     return fig
 
 
@@ -133,13 +140,18 @@ def laws_summary(stroke, radius, harmonics, rotary_speed):
 
 # --- the preferred ratio of stroke to radius -----------------------------------------------------------
 
+@styled
 def draw_preferred_ratio(study: dict[tuple, RatioSweep], design_cam: CamLaw | None = None, fig=None):
-    """(a) phi_max, (b) mean torque per unit force and radius, (c) drive efficiency, against S/r.
+    """(a) phi_max, (b) mean torque per unit force and radius, (c) drive efficiency, against S/r: three panels of a
+    2 x 2 grid, the legend in the fourth.
 
     ``study`` is :func:`pmcalc.cam_design.ratio_study`: (law, m) -> RatioSweep.
     """
-    fig = fig or plt.figure(figsize=(12, 4.2))
-    axes = fig.subplots(1, 3)
+    from matplotlib.lines import Line2D
+
+    fig = fig or figure(6.4)
+    grid = fig.add_gridspec(2, 2)
+    axes = [fig.add_subplot(grid[0, 0]), fig.add_subplot(grid[0, 1]), fig.add_subplot(grid[1, 0])]
     colors = dict(zip(LAWS, plt.rcParams["axes.prop_cycle"].by_key()["color"], strict=False))
     friction = next(iter(study.values())).friction
     for (law, m), t in study.items():
@@ -150,7 +162,6 @@ def draw_preferred_ratio(study: dict[tuple, RatioSweep], design_cam: CamLaw | No
     for (law, m), t in study.items():
         if law == "harmonic":
             axes[1].plot(t.ratios, t.ideal_torque_per_force, color="0.3", lw=0.8, ls=_STYLE.get(m, "-"))
-    axes[1].text(0.05, 0.95, "grey: without friction, mS/(pi r)", transform=axes[1].transAxes, fontsize=7, va="top")
     axes[0].set(ylabel=r"maximum pressure angle $\phi_{max}$ [deg]", title="(a) pressure angle")
     axes[1].set(ylabel=r"mean torque per unit force $\bar T/(F_A r)$", title=f"(b) torque, mu = {friction:g}")
     axes[2].set(ylabel=r"drive efficiency $\bar T(\mu)/\bar T(0)$", title=f"(c) efficiency, mu = {friction:g}")
@@ -163,8 +174,10 @@ def draw_preferred_ratio(study: dict[tuple, RatioSweep], design_cam: CamLaw | No
         x = design_cam.stroke_to_radius
         axes[0].plot([x], [design_cam.max_pressure_angle.to("deg").m], "o", color="crimson", label="design")
         axes[2].axvline(x, color="crimson", lw=0.8)
-    axes[0].legend(fontsize=6.5, ncol=1)
-    fig.tight_layout()
+    handles, labels = axes[0].get_legend_handles_labels()
+    handles.append(Line2D([], [], color="0.3", lw=0.8))
+    labels.append("(b) without friction, mS/(pi r)")
+    legend_in(fig, grid[1, 1], handles, labels)
     return fig
 
 

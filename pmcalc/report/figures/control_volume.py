@@ -11,7 +11,6 @@ The numbers come from :mod:`pmcalc.control_volume`; these functions only draw an
 
 from __future__ import annotations
 
-import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
@@ -20,7 +19,17 @@ from ...control_volume import MotorModel, Run, StudyRow
 from ...control_volume.results import PORT_MACH_LIMIT
 from ...core.units import Q_, sigfig
 from ..tables import markdown
-from .common import deg_axis, mark_ratings
+from .common import (
+    SMALL,
+    deg_axis,
+    figure,
+    legend_below,
+    legend_beside,
+    mark_ratings,
+    quiet_xlabel,
+    quiet_ylabel,
+    styled,
+)
 
 PANELS = {
     "a": "piston displacement z [in]", "b": r"velocity $dz/d\theta$ [in/rad]",
@@ -30,10 +39,15 @@ PANELS = {
 }
 
 
+@styled
 def draw_figure14(model: MotorModel, run: Run, fig=None, follower: str = "piston"):
     """Figure 14 (a-j) against rotor angle over one revolution; modules in colour, the motor in black. ``model`` is
-    any control-volume motor (the axial one; the rotary one, whose cam follower is the ``follower="ring"``)."""
-    fig = fig or plt.figure(figsize=(12, 13))
+    any control-volume motor (the axial one; the rotary one, whose cam follower is the ``follower="ring"``). Ten
+    panels in five rows fill the printed page's height: each names its quantity in its title, and one legend under
+    them holds the modules, the chambers' line styles and the reference lines."""
+    from matplotlib.lines import Line2D
+
+    fig = fig or figure(7.7)
     axes = dict(zip(PANELS, fig.subplots(5, 2, sharex=True).ravel(), strict=True))
     labels = {**PANELS, "a": f"{follower} displacement z [in]"}
     th = run.theta
@@ -63,15 +77,21 @@ def draw_figure14(model: MotorModel, run: Run, fig=None, follower: str = "piston
     axes["j"].axhline(run.ideal_torque.to("ft*lbf").m, color="crimson", ls="--", lw=0.8, label=r"$\Delta p\,D/2\pi$")
     for key, ax in axes.items():
         deg_axis(ax)
-        ax.set_title(f"({key})", loc="left", fontsize=9)
-        ax.set_ylabel(labels[key], fontsize=8)
+        # each panel's quantity in its title, where the row's height leaves it room (the y label stays, undrawn,
+        # in the figure's data)
+        ax.set_title(f"({key}) {labels[key]}", loc="left", fontsize=SMALL)
+        quiet_ylabel(ax, labels[key])
     for ax in (axes["i"], axes["j"]):
         ax.set_xlabel(r"rotor angle $\theta$ [deg]")
-        ax.legend(fontsize=7, loc="lower right")
-    axes["a"].legend(fontsize=7, loc="upper right")
-    axes["g"].text(0.01, 0.03, "solid: chamber A (extension), dashed: chamber B", transform=axes["g"].transAxes,
-                   fontsize=7)
-    fig.tight_layout()
+    handles, names = [], []
+    for ax in (axes["a"], axes["i"], axes["j"]):
+        for h, name in zip(*ax.get_legend_handles_labels(), strict=True):
+            if name not in names:
+                handles.append(h)
+                names.append(name)
+    handles += [Line2D([], [], color="0.3"), Line2D([], [], color="0.3", ls="--")]
+    names += ["(e-g) solid: chamber A (extension)", "(e-g) dashed: chamber B"]
+    legend_below(fig, handles, names, ncol=3)
     return fig
 
 
@@ -120,9 +140,10 @@ def study_table(rows: list[StudyRow], title: str):
     return markdown(pd.DataFrame(records), title, index=False)
 
 
+@styled
 def draw_valve_study(study: dict[str, list[StudyRow]], fig=None):
     """Mean torque, ripple, peak pressure and throttling loss against each valve parameter."""
-    fig = fig or plt.figure(figsize=(12, 8))
+    fig = fig or figure(6.6)
     axes = fig.subplots(4, len(study), sharey="row", squeeze=False)
     units = {"valve_advance": "deg", "port_area": "in**2", "valve_overlap": "deg"}
     for j, (name, rows) in enumerate(study.items()):
@@ -134,18 +155,20 @@ def draw_valve_study(study: dict[str, list[StudyRow]], fig=None):
             axes[i, j].plot(x, [f(r) for r in rows], "o-")
             axes[i, j].grid(True, alpha=0.3)
             if j == 0:
-                axes[i, j].set_ylabel(what, fontsize=8)
+                axes[i, j].set_ylabel(what, fontsize=SMALL)
         axes[-1, j].set_xlabel(f"{name.replace('_', ' ')} [{units.get(name, '')}]")
     fig.tight_layout()
     return fig
 
 
+@styled
 def draw_performance(maps: dict, pdm_motor, fig=None, name: str = "axial motor", ratings=None):
     """A control-volume motor (``name``) in the PDM's Figure 3 format at each condition: (a) speed against flow for
     several differential pressures, (b) mean torque against differential pressure; the 288-56-3 for comparison, and
-    the motor's ``ratings`` (label -> :class:`pmcalc.rating.Rating`) marked on (b)."""
-    fig = fig or plt.figure(figsize=(12, 4.5))
-    ax, bx = fig.subplots(1, 2)
+    the motor's ``ratings`` (label -> :class:`pmcalc.rating.Rating`) marked on (b); (a) above (b), the legends
+    beside them."""
+    fig = fig or figure(6.0)
+    ax, bx = fig.subplots(2, 1)
     styles = ("-", "--", ":")
     for (label, mp), ls in zip(maps.items(), styles, strict=False):
         dps = mp["differential_pressure"].to("psi").m
@@ -164,8 +187,9 @@ def draw_performance(maps: dict, pdm_motor, fig=None, name: str = "axial motor",
     mark_ratings(bx, ratings or {}, label_prefix=f"{name} ")
     for a in (ax, bx):
         a.grid(True, alpha=0.3)
-        a.legend(fontsize=6.5)
     fig.tight_layout()
+    legend_beside(ax)
+    legend_beside(bx)
     return fig
 
 
@@ -190,27 +214,29 @@ def performance_table(maps: dict, name: str = "axial motor", condition: str = "w
     return markdown(pd.DataFrame(records), f"Performance of the {name}", index=False)
 
 
+@styled
 def draw_gap_regimes(study: list[dict], transition: tuple[float, float], fig=None):
     """The gaps' largest Reynolds numbers against temperature with the all-regime and the laminar law, the
     transition band (on the gap's own Reynolds number), and the motor's leakage with either law: rows of
-    :func:`pmcalc.control_volume.gap_study`."""
-    fig = fig or plt.figure(figsize=(12, 4.5))
-    ax1, ax2 = fig.subplots(1, 2)
+    :func:`pmcalc.control_volume.gap_study`; the Reynolds numbers above the leakage, the legends beside
+    them."""
+    fig = fig or figure(6.6)
+    ax1, ax2 = fig.subplots(2, 1, sharex=True)
     T = [r["temperature"].to("degC").m for r in study]
     ax1.axhspan(*transition, color="0.85", label="transition band")
     for key, colour in (("piston", "C0"), ("gland", "C1")):
         ax1.plot(T, [r[f"{key}_reynolds"] for r in study], "o-", color=colour, label=f"{key}, all regimes")
         ax1.plot(T, [r[f"laminar_{key}_reynolds"] for r in study], "s--", color=colour, label=f"{key}, laminar law")
     ax1.set_yscale("log")
-    ax1.set_xlabel("water temperature (C)")
-    ax1.set_ylabel("largest gap Reynolds number over the cycle, Re")
-    ax1.legend(fontsize=8)
+    ax1.set_ylabel("largest gap Reynolds number over the cycle, Re", fontsize=SMALL)
+    quiet_xlabel(ax1, "water temperature (C)")
     ax1.grid(True, which="both", alpha=0.3)
     ax2.plot(T, [r["leakage"].to("gpm").m for r in study], "o-", color="C2", label="all regimes")
     ax2.plot(T, [r["laminar_leakage"].to("gpm").m for r in study], "s--", color="C3", label="laminar law")
     ax2.set_xlabel("water temperature (C)")
     ax2.set_ylabel("mean leakage of the motor (gpm)")
-    ax2.legend()
     ax2.grid(True, alpha=0.3)
     fig.tight_layout()
+    legend_beside(ax1)
+    legend_beside(ax2)
     return fig

@@ -16,11 +16,11 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.colors import Normalize
 
 from ...core.units import Q_
+from .common import LABEL, figure, legend_below, legend_beside, styled
 
 COLOURS = {"axial motor, 3 modules": "#1f77b4", "axial motor, 6 modules": "#17becf",
            "report's design": "#ff7f0e", "report's design (6 modules)": "#ff7f0e",
@@ -40,11 +40,13 @@ def _window(sim, seconds: float):
 
 # --- the Campbell diagram ---------------------------------------------------------------------------------------
 
+@styled
 def draw_campbell(campbell: dict, rpm, lateral_line=None, operating=None, fig=None):
     """The string's natural frequencies (horizontal lines) against each motor's excitation lines, order x motor
     speed, over ``rpm`` (motor speed, rpm). ``lateral_line`` = (label, Hz array over ``rpm``) adds the PDM's
-    nutation (a lateral excitation, dashed); ``operating`` = (lo, hi) rpm shades the operating range."""
-    fig = fig or plt.figure(figsize=(10, 5.2))
+    nutation (a lateral excitation, dashed); ``operating`` = (lo, hi) rpm shades the operating range. The legend
+    is under the axes."""
+    fig = fig or figure(5.4)
     ax = fig.subplots()
     rpm = np.asarray(rpm, float)
     top = 0.0
@@ -68,17 +70,19 @@ def draw_campbell(campbell: dict, rpm, lateral_line=None, operating=None, fig=No
     ylim = (0, min(top, 1.05 * float(np.max(campbell["modes"]))))
     ax.set(xlim=(rpm[0], rpm[-1]), ylim=ylim, xlabel="motor speed (rotor on housing) [rpm]",
            ylabel="frequency [Hz]", title="torsional modes of the string (grey) and the motors' excitation")
-    ax.legend(fontsize=8, loc="upper left")
     ax.grid(True, alpha=0.2)
     fig.tight_layout()
+    legend_beside(ax, side="below", ncol=2)
     return fig
 
 
 # --- drilling at steady conditions -------------------------------------------------------------------------------
 
+@styled
 def draw_traces(sims, seconds: float = 2.0, fig=None):
-    """Bit speed, motor torque and differential pressure over the last ``seconds`` of each simulation."""
-    fig = fig or plt.figure(figsize=(11, 7.5))
+    """Bit speed, motor torque and differential pressure over the last ``seconds`` of each simulation; the motors'
+    legend under the panels."""
+    fig = fig or figure(6.8)
     axes = fig.subplots(3, 1, sharex=True)
     for sim in sims:
         t, keep = _window(sim, seconds)
@@ -91,21 +95,22 @@ def draw_traces(sims, seconds: float = 2.0, fig=None):
                          strict=True):
         ax.set_ylabel(label)
         ax.grid(True, alpha=0.3)
-    axes[0].legend(fontsize=8, ncol=3, loc="upper right")
     axes[-1].set_xlabel(f"time over the last {seconds:g} s [s]")
-    fig.tight_layout()
+    legend_below(fig, *axes[0].get_legend_handles_labels(), ncol=3)
     return fig
 
 
 # --- stick-slip maps ----------------------------------------------------------------------------------------------
 
+@styled
 def draw_maps(maps: dict, vmax: float = 1.5, fig=None):
     """Stick-slip index over weight on bit x surface speed, one panel per motor (``maps``: name -> the dict of
-    :func:`pmcalc.dynamics.studies.stick_slip_map`); stalled points crossed, index >= 1 outlined."""
+    :func:`pmcalc.dynamics.studies.stick_slip_map`); stalled points crossed, index >= 1 outlined; the markers'
+    legend in an empty cell of the grid (under it if none is empty), off the maps."""
     n = len(maps)
     cols = 3
     rows = int(np.ceil(n / cols))
-    fig = fig or plt.figure(figsize=(11, 3.4 * rows + 0.4), layout="constrained")
+    fig = fig or figure(2.45 * rows + 0.4, layout="constrained")
     axes = np.atleast_1d(fig.subplots(rows, cols, sharex=True, sharey=True)).ravel()
     norm = Normalize(0.0, vmax)
     mesh = None
@@ -119,7 +124,8 @@ def draw_maps(maps: dict, vmax: float = 1.5, fig=None):
         ax.plot(S[st], W[st], "x", color="crimson", ms=5, label="stalled")
         slip = np.isfinite(m["index"]) & (m["index"] >= 1)
         ax.plot(S[slip], W[slip], "o", mfc="none", mec="white", ms=7, label="index >= 1")
-        ax.set_title(name, fontsize=10)
+        ax.set_title(name, fontsize=LABEL)
+    handles, labels = axes[0].get_legend_handles_labels()
     for ax in axes[n:]:
         ax.set_visible(False)
     for ax in axes[::cols]:
@@ -127,17 +133,24 @@ def draw_maps(maps: dict, vmax: float = 1.5, fig=None):
     for ax in axes[max(0, n - cols):n]:
         ax.set_xlabel("surface speed [rpm]")
         ax.xaxis.set_tick_params(labelbottom=True)
-    axes[0].legend(fontsize=7, loc="upper right", framealpha=0.8)
+    if n < axes.size:  # the first empty cell holds the legend
+        axes[n].set_visible(True)
+        axes[n].axis("off")
+        axes[n].legend(handles, labels, loc="center", facecolor="0.75")
+    else:
+        fig.legend(handles, labels, loc="outside lower center", ncol=2, facecolor="0.75")
     fig.colorbar(mesh, ax=axes[:n].tolist(), shrink=0.85, label="stick-slip index (max - min) / (2 mean)")
     return fig
 
 
 # --- stall and start-up -------------------------------------------------------------------------------------------
 
+@styled
 def draw_stall(stalls, starts, fig=None):
     """(a) weight on bit, (b) motor speed, (c) differential and standpipe pressure of the weight-on-bit step for
-    each simulation of ``stalls``; (d) the motor speed from rest on bottom for each of ``starts``."""
-    fig = fig or plt.figure(figsize=(11, 8))
+    each simulation of ``stalls``; (d) the motor speed from rest on bottom for each of ``starts``; one legend
+    under the panels."""
+    fig = fig or figure(6.8)
     axes = fig.subplots(2, 2)
     (a, b), (c, d) = axes
     for sim, weights in stalls:
@@ -157,10 +170,7 @@ def draw_stall(stalls, starts, fig=None):
     d.set(ylabel="motor speed [rpm]", xlabel="time [s]", title="(d) start from rest on bottom")
     for ax in axes.ravel():
         ax.grid(True, alpha=0.3)
-    a.legend(fontsize=8)
-    c.legend(fontsize=7)
-    d.legend(fontsize=8)
-    fig.tight_layout()
+    legend_below(fig, ncol=3)
     return fig
 
 
@@ -171,17 +181,19 @@ def _speeds_below(fig, a, b, t, bit_rpm, top_rpm):
     b.plot(t, bit_rpm, color="#1f77b4", lw=0.9, label="bit")
     b.plot(t, top_rpm, color="0.4", lw=0.9, label="top drive")
     b.set(ylabel="speed [rpm]", xlabel="time [s]")
-    b.legend(fontsize=8, loc="upper right")
     for ax in (a, b):
         ax.grid(True, alpha=0.3)
     fig.tight_layout()
+    legend_beside(a)
+    legend_beside(b)
     return fig
 
 
+@styled
 def draw_top_torque(case: dict, fig=None):
     """The top torque of the published stick-slip case against time, with the paper's closed-form break-off
-    torque tau_max and least torque tau_min; the bit speed below."""
-    fig = fig or plt.figure(figsize=(10, 5.5))
+    torque tau_max and least torque tau_min; the bit speed below; the legends beside the panels."""
+    fig = fig or figure(5.0)
     a, b = fig.subplots(2, 1, sharex=True)
     sim = case["simulation"]
     t = sim.time.to("s").m
@@ -190,7 +202,6 @@ def draw_top_torque(case: dict, fig=None):
                            ("tau_min", ":", "paper: tau_min (least torque of the cycle)")):
         a.axhline(case[key].to("ft*lbf").m, color="crimson", ls=ls, lw=1.2, label=label)
     a.set(ylabel="top torque [ft·lbf]")
-    a.legend(fontsize=8, loc="lower right")
     return _speeds_below(fig, a, b, t, sim.bit_speed.to("rpm").m, sim.top_speed.to("rpm").m)
 
 
@@ -223,12 +234,13 @@ def oilfield_parameters(parameters: dict) -> dict:
     return out
 
 
+@styled
 def draw_well_b(case: dict, fig=None):
     """The published stick-slip case on the wave model (``case`` of :func:`pmcalc.dynamics.studies.well_b_case`):
     the top drive's torque against time with the authors' model's largest and least torque and their closed
     forms tau_max and tau_min, the corrected BHA's run and the lumped chain's top torque thin behind; the bit's and
-    the top drive's speeds below."""
-    fig = fig or plt.figure(figsize=(10, 5.5))
+    the top drive's speeds below; the legends beside the panels."""
+    fig = fig or figure(5.4)
     a, b = fig.subplots(2, 1, sharex=True)
     ftlbf = Q_(1, "N*m").to("ft*lbf").m
     rpm = Q_(1, "rad/s").to("rpm").m
@@ -246,5 +258,4 @@ def draw_well_b(case: dict, fig=None):
     for key, ls, label in (("tau_max", ":", "closed form: tau_max"), ("tau_min", "-.", "closed form: tau_min")):
         a.axhline(case[key].to("ft*lbf").m, color="crimson", ls=ls, lw=1.0, label=label)
     a.set(ylabel="top torque [ft·lbf]")
-    a.legend(fontsize=7, loc="lower right", ncol=2)
     return _speeds_below(fig, a, b, rec["time"], rec["bit_speed"] * rpm, rec["top_speed"] * rpm)

@@ -12,13 +12,13 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
 from ... import requirements as req
 from ...core.data import requirements_design, rocks
 from ...core.units import Q_, label, sigfig
+from .common import SMALL, figure, legend_below, styled
 
 K_UNIT, T_UNIT, P_UNIT = "ft*lbf/(in/rev)", "ft*lbf", "hp"
 D_UNIT, DOC_UNIT, ROP_UNIT, N_UNIT = "in", "in/rev", "ft/hr", "rpm"
@@ -79,9 +79,10 @@ def requirement_table(inputs: Inputs, rate_of_penetration, rotary_speed) -> pd.D
     return pd.DataFrame.from_records(records)
 
 
+@styled
 def draw(inputs: Inputs, point: req.Requirement | None = None, fig=None):
     """Draw the four panels; mark ``point`` (a :class:`Requirement`) if given."""
-    fig = fig or plt.figure(figsize=(11, 8.5))
+    fig = fig or figure(7.4)
     axes = fig.subplots(2, 2)
     ax_a, ax_b, ax_c, ax_d = axes.ravel()
     d_eval = inputs.bit_diameters.to(D_UNIT).magnitude
@@ -97,14 +98,12 @@ def draw(inputs: Inputs, point: req.Requirement | None = None, fig=None):
     ax_a.set(xlabel=f"bit diameter $d_b$ [{D_UNIT}]",
              ylabel=r"$d_b^2\varepsilon/8$ [ft·lbf per in/rev]",
              title="(a) rock-bit interaction parameter")
-    ax_a.legend(fontsize=7)
 
     for n in inputs.rotary_speeds.to(N_UNIT).magnitude:
         rop = req.rate_of_penetration(doc, Q_(n, N_UNIT)).to(ROP_UNIT).magnitude
         ax_b.plot(doc.magnitude, rop, label=f"{n:g} rpm")
     ax_b.set(xlabel=f"depth of cut $\\delta$ [{DOC_UNIT}]", ylabel=f"ROP [{ROP_UNIT}]",
              title="(b) operating conditions, eq. (3)")
-    ax_b.legend(fontsize=7)
 
     levels = _nice_levels(min(k_all), max(k_all))
     t_max = req.torque_from_parameter(Q_(max(k_all), K_UNIT), doc[-1],
@@ -113,7 +112,7 @@ def draw(inputs: Inputs, point: req.Requirement | None = None, fig=None):
         t = req.torque_from_parameter(Q_(kv, K_UNIT), doc, factor=inputs.factor).to(T_UNIT).m
         ax_c.plot(doc.magnitude, t, color="0.35", lw=1)
         inside = np.flatnonzero(t <= 1.05 * t_max)[-1]  # label where the line leaves the axes
-        ax_c.annotate(f"{kv:g}", (doc.magnitude[inside], t[inside]), fontsize=7,
+        ax_c.annotate(f"{kv:g}", (doc.magnitude[inside], t[inside]), fontsize=SMALL,
                       xytext=(2, -2), textcoords="offset points", va="top")
     ax_c.set(xlabel=f"depth of cut $\\delta$ [{DOC_UNIT}]", ylabel=f"torque $T$ [{label(T_UNIT)}]",
              title=r"(c) torque for $d_b^2\varepsilon/8$ values (labels), eq. (2)")
@@ -123,13 +122,13 @@ def draw(inputs: Inputs, point: req.Requirement | None = None, fig=None):
                   label=f"{n:g} rpm")
     ax_d.set(xlabel=f"torque $T$ [{label(T_UNIT)}]", ylabel=f"power $P_m$ [{P_UNIT}]",
              title="(d) power against torque, eq. (4)")
-    ax_d.legend(fontsize=7)
     for ax in axes.ravel():
         ax.grid(True, alpha=0.3)
         ax.set_xlim(left=0)
         ax.set_ylim(bottom=0)
     ax_c.set_ylim(0, 1.05 * t_max)
-    fig.tight_layout()
+    # the rocks (a) and the speeds (b, d) in one legend under the panels, none over the lines
+    legend_below(fig, ncol=3)
     artists = mark(axes, point) if point is not None else []
     return fig, axes, artists
 

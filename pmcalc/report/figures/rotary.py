@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import math
 
-import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 from matplotlib.patches import Circle, FancyArrowPatch, Rectangle, Wedge
@@ -24,16 +23,18 @@ from ...core.symbols import latex
 from ...core.units import Q_, fmt, sigfig
 from ...rotary import Block, CheckRow, MotorStats, RotaryModule
 from ..tables import markdown
-from .common import deg_axis, mark_ratings
+from .common import SMALL, deg_axis, figure, legend_beside, mark_ratings, styled
 
 PRESSURE, RETURN, STEEL = "#d62728", "#1f77b4", "0.55"
 
 
 # --- Figure 15 ---------------------------------------------------------------------------------------------
 
+@styled
 def draw_module(module: RotaryModule, housing_diameter, fig=None):
-    """Figure 15 to scale (in): (a) the rotary piston in section at mid-stroke, (b) the module along its axis."""
-    fig = fig or plt.figure(figsize=(11, 4.8))
+    """Figure 15 to scale (in): (a) the rotary piston in section at mid-stroke (its parts' legend under it), (b) the
+    module along its axis, its parts named above and below the housing."""
+    fig = fig or figure(4.2)
     ax, bx = fig.subplots(1, 2, gridspec_kw={"width_ratios": [1, 1.6]})
     r1, r2 = module.inner_radius.to("in").m, module.outer_radius.to("in").m
     R = housing_diameter.to("in").m / 2
@@ -59,7 +60,6 @@ def draw_module(module: RotaryModule, housing_diameter, fig=None):
     ax.add_patch(Circle((0, 0), 0.5 * r1, color="0.3", label="rotor"))
     ax.set(xlim=(-1.15 * R, 1.15 * R), ylim=(-1.15 * R, 1.15 * R), aspect="equal", xlabel="in", ylabel="in",
            title=f"(a) section: {n_b} blade(s), stroke {sigfig(stroke, 3)} deg")
-    ax.legend(fontsize=6.5, loc="lower left", ncol=2)
 
     # (b) along the axis: rotary piston | power screw | ring | harmonic drive, over one housing.
     L = module.blade_length.to("in").m
@@ -73,10 +73,11 @@ def draw_module(module: RotaryModule, housing_diameter, fig=None):
     total = x3 + 0.4
     bx.add_patch(Rectangle((0, -R), total, 2 * R, fill=False, lw=1.5, ec="0.3"))
     bx.add_patch(Rectangle((-0.3, -0.5 * r1), total + 0.6, r1, color="0.3", alpha=0.6))
-    bx.text(total + 0.35, 0, "rotor", va="center", fontsize=7)
+    bx.text(total + 0.35, 0, "rotor", va="center", fontsize=SMALL)
     bx.add_patch(Rectangle((x0, r1), L, r2 - r1, color=PRESSURE, alpha=0.35))
     bx.add_patch(Rectangle((x0, -r2), L, r2 - r1, color=RETURN, alpha=0.3))
-    bx.text(L / 2, r2 + 0.08, f"rotary piston, {n_b} blade(s) of {sigfig(L)} in", ha="center", fontsize=7)
+    bx.text(L / 2, R + 0.08, f"rotary piston,\n{n_b} blade(s) of {sigfig(L)} in", ha="center", va="bottom",
+            fontsize=SMALL)
     # The power screw's helix seen from the side: lines at the lead angle to the circumference.
     x_s = x1 + 0.3
     bx.add_patch(Rectangle((x_s, -r_ps), screw_len, 2 * r_ps, color=STEEL, alpha=0.35))
@@ -87,46 +88,63 @@ def draw_module(module: RotaryModule, housing_diameter, fig=None):
         keep = (xs >= x_s) & (xs <= x_s + screw_len)
         bx.plot(xs[keep], y[keep], color="0.2", lw=0.8)
     lam = sigfig(module.lead_angle.to("deg").m, 3)
-    bx.text(x_s + screw_len / 2, -r_ps - 0.25, f"power screw, lead angle {lam} deg", ha="center", fontsize=7)
+    bx.text(x_s + screw_len, -R - 0.08, f"power screw,\nlead angle {lam} deg", ha="right", va="top", fontsize=SMALL)
     x_r = x2 + 0.3
     bx.add_patch(Rectangle((x_r, -r2), ring_len, 2 * r2, color="k", alpha=0.7))
     bx.annotate("", (x_r + S + ring_len, r2 + 0.05), (x_r + ring_len, r2 + 0.05),
                 arrowprops=dict(arrowstyle="<->", color="crimson"))
-    bx.text(x_r + ring_len, r2 + 0.12, f"ring, stroke {sigfig(S, 3)} in", fontsize=7)
+    bx.text(x_r, -R - 0.08, f"ring,\nstroke {sigfig(S, 3)} in", ha="left", va="top", fontsize=SMALL)
     # The harmonic drive: the cam track on the rotor at radius r, the ring's ball in it, seen unrolled.
     c = module.cam
     th = np.linspace(0, 2 * math.pi, 361)
     z = c.displacement_si(th) / 0.0254
     bx.plot(x_r + ring_len / 2 + z, -r + 2 * r * th / (2 * math.pi), color="crimson", lw=1.4)
-    bx.text(x_r + ring_len / 2 + S / 2, -R + 0.08, f"harmonic drive, n = {module.harmonics}", ha="center",
-            fontsize=7)
-    bx.set(xlim=(-0.5, total + 0.9), ylim=(-1.25 * R, 1.35 * R), aspect="equal", xlabel="along the axis [in]",
+    bx.text(x_r + ring_len / 2 + S / 2, R + 0.08, f"harmonic drive,\nn = {module.harmonics}", ha="center",
+            va="bottom", fontsize=SMALL)
+    bx.set(xlim=(-0.5, total + 1.3), ylim=(-1.75 * R, 1.75 * R), aspect="equal", xlabel="along the axis [in]",
            title=f"(b) along the axis, {sigfig(2 * R, 3)} in housing")
     fig.tight_layout()
+    legend_beside(ax, side="below", ncol=2)
     return fig
 
 
 # --- Figures 16-17 ---------------------------------------------------------------------------------------------
 
+@styled
 def draw_block_diagram(blocks: list[Block], input_label: str, title: str, fig=None):
-    """A block diagram: the input, then each block with its gain (sympy LaTeX and value) and the signal after it."""
-    fig = fig or plt.figure(figsize=(10, 3.0))
+    """A block diagram: the input, then each block with its gain (sympy LaTeX and value) and the signal after it.
+    More than four blocks run on in a second row (the signal carried down from the first), so that each block keeps
+    the width its words need at the column's width."""
+    from matplotlib.path import Path
+
+    per_row = len(blocks) if len(blocks) <= 4 else math.ceil(len(blocks) / 2)
+    rows = math.ceil(len(blocks) / per_row)
+    width, gap, drop = 1.0, 0.6, 1.75  # a block's width, the gap between blocks, a row's height (drawing units)
+    x0 = 1.1  # the first block's left edge
+    span = x0 + per_row * (width + gap) + 0.1
+    scale = 6.7 / span  # the drawing's inches per unit at the column's width
+    fig = fig or figure(0.45 + scale * (1.45 + (rows - 1) * drop))
     ax = fig.subplots()
-    width, gap = 1.0, 0.6
-    x = 0.2
-    ax.text(x, 0.62, input_label, ha="left", va="bottom", fontsize=8)
-    x += 0.9
-    for b in blocks:
-        ax.add_patch(FancyArrowPatch((x - gap, 0.5), (x, 0.5), arrowstyle="-|>", mutation_scale=10, color="0.2"))
-        ax.add_patch(Rectangle((x, 0.15), width, 0.7, fill=False, lw=1.2))
-        ax.text(x + width / 2, 0.72, b.name, ha="center", va="center", fontsize=7, weight="bold")
-        ax.text(x + width / 2, 0.5, f"${latex(b.expression)}$", ha="center", va="center", fontsize=10)
-        ax.text(x + width / 2, 0.27, _value(b.gain), ha="center", va="center", fontsize=8, color="0.25")
-        ax.text(x + width + gap / 2, 0.06, f"${latex(_symbol(b.output_name))}$\n{_value(b.output)}", ha="center",
-                va="top", fontsize=8, color="crimson")
-        x += width + gap
-    ax.add_patch(FancyArrowPatch((x - gap, 0.5), (x - 0.05, 0.5), arrowstyle="-|>", mutation_scale=10, color="0.2"))
-    ax.set(xlim=(0, x + 0.1), ylim=(-0.45, 1.0), title=title)
+    arrow = dict(arrowstyle="-|>", mutation_scale=10, color="0.2")
+    ax.text(0.2, 0.62, input_label, ha="left", va="bottom", fontsize=SMALL)
+    for k, b in enumerate(blocks):
+        row, col = divmod(k, per_row)
+        x, y = x0 + col * (width + gap), -row * drop
+        if col == 0 and row > 0:  # from the row above's output: down its right end, back under it, into this row
+            end, above = x0 + per_row * (width + gap) - 0.05, y + drop
+            ax.add_patch(FancyArrowPatch(path=Path([(end, above + 0.5), (end, above - 0.5), (x - gap, above - 0.5),
+                                                    (x - gap, y + 0.5), (x, y + 0.5)]), **arrow))
+        else:
+            ax.add_patch(FancyArrowPatch((x - gap, y + 0.5), (x, y + 0.5), **arrow))
+        ax.add_patch(Rectangle((x, y + 0.15), width, 0.7, fill=False, lw=1.2))
+        ax.text(x + width / 2, y + 0.72, b.name, ha="center", va="center", fontsize=SMALL, weight="bold")
+        ax.text(x + width / 2, y + 0.5, f"${latex(b.expression)}$", ha="center", va="center", fontsize=10)
+        ax.text(x + width / 2, y + 0.27, _value(b.gain), ha="center", va="center", fontsize=SMALL, color="0.25")
+        ax.text(x + width + gap / 2, y + 0.06, f"${latex(_symbol(b.output_name))}$\n{_value(b.output)}",
+                ha="center", va="top", fontsize=SMALL, color="crimson")
+        if col == per_row - 1 or k == len(blocks) - 1:  # the row's output
+            ax.add_patch(FancyArrowPatch((x + width, y + 0.5), (x + width + gap - 0.05, y + 0.5), **arrow))
+    ax.set(xlim=(0, span), ylim=(-0.45 - (rows - 1) * drop, 1.0), title=title)
     ax.axis("off")
     fig.tight_layout()
     return fig
@@ -159,12 +177,13 @@ def chain_summary(blocks: list[Block], input_label: str) -> str:
 
 # --- Figures 18-19 ---------------------------------------------------------------------------------------------
 
+@styled
 def draw_speed(configurations: dict[str, RotaryModule], max_flow, module: RotaryModule, modules=(1, 2, 3, 4),
                fig=None):
     """Figure 18: (a) mean rotor speed against flow for each configuration, one module; (b) motors of
-    ``modules`` modules of ``module`` sharing the flow."""
-    fig = fig or plt.figure(figsize=(11, 4.2))
-    ax, bx = fig.subplots(1, 2)
+    ``modules`` modules of ``module`` sharing the flow; (a) above (b), the legends beside them."""
+    fig = fig or figure(5.4)
+    ax, bx = fig.subplots(2, 1)
     q = Q_(np.linspace(0, max_flow.to("gpm").m, 61), "gpm")
     for name, m in configurations.items():
         ax.plot(q.m, m.speed(q).to("rpm").m, label=name)
@@ -175,22 +194,25 @@ def draw_speed(configurations: dict[str, RotaryModule], max_flow, module: Rotary
            title=f"(b) motors of n = {module.harmonics}, {module.blades}-blade modules")
     for a in (ax, bx):
         a.grid(True, alpha=0.3)
-        a.legend(fontsize=7)
         a.set_xlim(0, max_flow.to("gpm").m)
         a.set_ylim(bottom=0)
     fig.tight_layout()
+    legend_beside(ax)
+    legend_beside(bx)
     return fig
 
 
+@styled
 def draw_torque(configurations: dict[str, RotaryModule], max_differential_pressure, module: RotaryModule,
                 differential_pressure, modules=(1, 2, 3, 4), fig=None, ratings=None):
     """Figure 19: (a) mean rotor torque against differential pressure for each configuration, one module, and the
     ``ratings`` (label -> :class:`pmcalc.rating.Rating`) of the rotary motor by its control volume;
-    (b) the rotor torque over one rise-return period of motors of phased modules of ``module``."""
+    (b) the rotor torque over one rise-return period of motors of phased modules of ``module``; (a) above (b), the
+    legends beside them."""
     from ...axial_module import Motor
 
-    fig = fig or plt.figure(figsize=(11, 4.2))
-    ax, bx = fig.subplots(1, 2)
+    fig = fig or figure(5.4)
+    ax, bx = fig.subplots(2, 1)
     dp = Q_(np.linspace(0, max_differential_pressure.to("psi").m, 16), "psi")
     for name, m in configurations.items():
         ax.plot(dp.m, m.torque(dp).to("ft*lbf").m, label=name)
@@ -208,10 +230,11 @@ def draw_torque(configurations: dict[str, RotaryModule], max_differential_pressu
            title=f"(b) n = {module.harmonics}, {module.blades} blades, {sigfig(differential_pressure.to('psi').m)} psi")
     for a in (ax, bx):
         a.grid(True, alpha=0.3)
-        a.legend(fontsize=7)
     ax.set_xlim(0, max_differential_pressure.to("psi").m)
     ax.set_ylim(bottom=0)
     fig.tight_layout()
+    legend_beside(ax)
+    legend_beside(bx)
     return fig
 
 

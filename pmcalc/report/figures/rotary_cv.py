@@ -13,26 +13,26 @@ only draw and print them.
 
 from __future__ import annotations
 
-import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
 from ...core.units import sigfig
 from ..tables import markdown
-from .common import mark_ratings
+from .common import SMALL, figure, legend_beside, mark_ratings, quiet_xlabel, styled
 
 
 def _eff(x, digits=3) -> str:
     return "–" if x is None or x != x else sigfig(x, digits)
 
 
+@styled
 def draw_block_vs_cv(study: dict, requirement=None, fig=None, ratings=None):
     """(a) Torque against differential pressure: the block diagram without losses (dp D / 2 pi), with its power
     screw and harmonic drive (eta_ps eta_hd), and the control volume's mean and least torque over the cycle;
     (b) the control volume's losses by kind and its shaft power (hp); the motor's ``ratings`` (label ->
-    :class:`pmcalc.rating.Rating`) marked on both."""
-    fig = fig or plt.figure(figsize=(12, 4.5))
-    ax, bx = fig.subplots(1, 2)
+    :class:`pmcalc.rating.Rating`) marked on both; (a) above (b), the legends beside them."""
+    fig = fig or figure(6.0)
+    ax, bx = fig.subplots(2, 1, sharex=True)
     dp = study["differential_pressure"].to("psi").m
     ax.plot(dp, study["lossless_torque"].to("ft*lbf").m, "k--", label=r"block diagram, lossless ($\Delta p\,D/2\pi$)")
     ax.plot(dp, study["block_torque"].to("ft*lbf").m, "k-", label=r"block diagram, $\eta_{ps}\eta_{hd}$ (chapter 6)")
@@ -40,7 +40,8 @@ def draw_block_vs_cv(study: dict, requirement=None, fig=None, ratings=None):
     ax.plot(dp, study["min_torque"].to("ft*lbf").m, "s:", color="C0", label="control volume, least over the cycle")
     if requirement is not None:
         ax.axhline(requirement.to("ft*lbf").m, color="crimson", lw=0.8, label="requirement")
-    ax.set(xlabel="differential pressure [psi]", ylabel="rotor torque [ft·lbf]", title="(a) torque")
+    ax.set(ylabel="rotor torque [ft·lbf]", title="(a) torque")
+    quiet_xlabel(ax, "differential pressure [psi]")
     bottom = np.zeros_like(dp)
     for k, (name, q) in enumerate(study["losses"].items()):
         bx.bar(dp, q.to("hp").m, bottom=bottom, width=0.6 * np.min(np.diff(dp)) if dp.size > 1 else 50,
@@ -51,8 +52,9 @@ def draw_block_vs_cv(study: dict, requirement=None, fig=None, ratings=None):
     for a in (ax, bx):
         mark_ratings(a, ratings or {})
         a.grid(True, alpha=0.3)
-        a.legend(fontsize=7)
     fig.tight_layout()
+    legend_beside(ax)
+    legend_beside(bx)
     return fig
 
 
@@ -100,10 +102,12 @@ def fluid_table(rows, flow_rate, differential_pressure):
     return markdown(pd.DataFrame(fluid_records(rows)), title, index=False)
 
 
+@styled
 def draw_fluids(rows, fig=None):
-    """Volumetric and overall efficiency and the rotor speed of each motor, fluid and temperature (refused: none)."""
-    fig = fig or plt.figure(figsize=(12, 4.2))
-    axes = fig.subplots(1, 3)
+    """Volumetric and overall efficiency and the rotor speed of each motor, fluid and temperature (refused: none):
+    the three panels one above the other, the cases named under the last."""
+    fig = fig or figure(7.4)
+    axes = fig.subplots(3, 1, sharex=True)
     labels = [f"{r.motor}\n{r.fluid}, {sigfig(r.temperature.to('degC').m, 3)} C" for r in rows]
     x = np.arange(len(rows))
     colours = ["C0" if r.motor.startswith("axial") else "C3" for r in rows]
@@ -114,9 +118,9 @@ def draw_fluids(rows, fig=None):
         ax.bar(x, values, color=colours)
         for i, r in enumerate(rows):
             if r.run is None:
-                ax.text(i, 0, "refused", rotation=90, ha="center", va="bottom", fontsize=7)
-        ax.set_xticks(x, labels, rotation=90, fontsize=6)
-        ax.set_title(title, fontsize=9)
+                ax.text(i, 0, "refused", rotation=90, ha="center", va="bottom", fontsize=SMALL)
+        ax.set_xticks(x, labels, rotation=90)
+        ax.set_title(title)
         ax.grid(True, axis="y", alpha=0.3)
     fig.tight_layout()
     return fig

@@ -48,13 +48,13 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-import matplotlib.pyplot as plt
 from matplotlib.patches import Circle, Patch, Polygon, Rectangle
 
 from ... import forces
 from ...axial_module import AxialModule, Motor
 from ...axial_module import design as axial_design
 from ...core.units import Q_, sigfig
+from .common import SMALL, figure, legend_beside, styled
 
 # --- the drawing's assumptions (in); see the module docstring -----------------------------------------
 LINER_WALL = 0.125
@@ -138,7 +138,7 @@ def _rect(ax, x0, x1, r0, r1, color, gid=None, **kw):
 
 def _note(ax, text, xy, xytext, **kw):
     """A label with a leader line to the part at ``xy`` (data coordinates, in)."""
-    return ax.annotate(text, xy=xy, xytext=xytext, fontsize=kw.pop("fontsize", 7.5), ha=kw.pop("ha", "center"),
+    return ax.annotate(text, xy=xy, xytext=xytext, fontsize=kw.pop("fontsize", SMALL), ha=kw.pop("ha", "center"),
                        va=kw.pop("va", "center"),
                        arrowprops=dict(arrowstyle="-", color="0.25", lw=0.6, shrinkA=1, shrinkB=1), **kw)
 
@@ -225,6 +225,7 @@ def _mid_stroke(module: AxialModule):
 
 # --- Figure 5: one module ------------------------------------------------------------------------------------
 
+@styled
 def draw_module_section(module: AxialModule, design: dict, theta=None, piston_length=PISTON_LENGTH, fig=None):
     """Half-section of one module, to scale (in), the piston at ``theta`` (default: mid-stroke, extending).
 
@@ -232,7 +233,7 @@ def draw_module_section(module: AxialModule, design: dict, theta=None, piston_le
     cam radius and piston position come from ``module``. The dimensions the data do not give are the
     drawing's assumptions of the module docstring.
     """
-    fig = fig or plt.figure(figsize=(11, 4.4))
+    fig = fig or figure(4.2)
     ax = fig.subplots()
     theta = _mid_stroke(module) if theta is None else theta
     lay = ModuleLayout.of(module, design, piston_length)
@@ -241,44 +242,46 @@ def draw_module_section(module: AxialModule, design: dict, theta=None, piston_le
     _rotor(ax, -0.6, lay.length + 0.6, lay)
     xp, xb = _module(ax, lay, 0.0, z, "", extending)
     _flow_arrows(ax, -0.55, lay)
-    top, low = lay.r_housing + 0.4, -0.45
-    hi = top + 0.42
+    # Three rows of labels above the housing and one below the axis, each label over its part so that the leaders
+    # run nearly upright and no two labels of a row meet at the column's width.
+    row_1 = lay.r_housing + 0.28
+    row_2, row_3, low = row_1 + 0.5, row_1 + 1.1, -0.3
     r_mid = (lay.r_rotor + lay.r_liner) / 2
     xr = xp + lay.piston + lay.sleeve  # the sleeve's end
-    # Labels above (the outer parts) and below the axis (the rotor and its passages).
-    _note(ax, "valve block,\nrotary-valve ports", (VALVE_BLOCK / 2, lay.r_liner - 0.08), (-0.35, hi))
-    _note(ax, "extension\nchamber (p$_1$)", ((VALVE_BLOCK + xp) / 2, r_mid + 0.2), (0.75, hi))
-    _note(ax, "housing", (1.75, (lay.r_housing + lay.r_liner_out) / 2), (1.75, hi))
-    _note(ax, f"annular piston, A$_p$ = {sigfig(module.piston_area.to('in**2').m)} in$^2$",
-          (xp + lay.piston * 0.6, r_mid), (xp + lay.piston * 0.6, top))
-    _note(ax, "liner", (3.1, (lay.r_liner + lay.r_liner_out) / 2), (3.1, hi))
-    _note(ax, "ball-carrier sleeve", (xp + lay.piston + 0.6, (lay.r_sleeve + lay.r_liner) / 2), (4.0, top))
-    _note(ax, f"ball transfer, ⌀{sigfig(BALL)} in", (xb, lay.r_cam + BALL / 2), (4.9, hi))
-    _note(ax, "retraction\nchamber (p$_2$)", ((xr + lay.valve_right) / 2, r_mid + 0.2), (5.9, top))
+    _note(ax, "valve block,\nrotary-valve ports", (VALVE_BLOCK / 2, lay.r_liner - 0.08), (-0.45, row_2))
+    _note(ax, "extension\nchamber (p$_1$)", ((VALVE_BLOCK + xp) / 2, r_mid + 0.2), (0.55, row_3))
+    _note(ax, "housing", (2.6, (lay.r_housing + lay.r_liner_out) / 2), (2.6, row_2))
+    ax.text(xp + lay.piston / 2, r_mid, f"annular piston\nA$_p$ = {sigfig(module.piston_area.to('in**2').m)} in$^2$",
+            ha="center", va="center", fontsize=SMALL, zorder=5)
+    _note(ax, "liner", (3.1, (lay.r_liner + lay.r_liner_out) / 2), (3.3, row_1))
+    _note(ax, "ball-carrier\nsleeve", (xp + lay.piston + 0.6, (lay.r_sleeve + lay.r_liner) / 2), (3.7, row_2))
+    _note(ax, f"ball transfer,\n⌀{sigfig(BALL)} in", (xb, lay.r_cam + BALL / 2), (xb, row_3))
+    _note(ax, "retraction\nchamber (p$_2$)", ((xr + lay.valve_right) / 2, r_mid + 0.2), (5.75, row_2))
     _note(ax, "valve block,\nrotary-valve ports", (lay.valve_right + VALVE_BLOCK / 2, lay.r_liner - 0.08),
-          (lay.length + 0.3, hi))
+          (lay.length + 0.03, row_3))
     _note(ax, "supply bore", (-0.35, (MANIFOLD_OD / 2 + lay.r_bore) / 2), (-0.35, low))
-    _note(ax, "exhaust manifold", (1.5, MANIFOLD_ID / 4), (1.5, low))
-    _note(ax, "rotor", (3.5, (lay.r_bore + lay.r_rotor) / 2), (3.5, low))
-    _note(ax, f"barrel cam (harmonic drive): groove swept by\nthe ball over S, contact at r = {sigfig(lay.r_cam)} in",
-          (lay.collar_x + 0.3, lay.r_collar - 0.1), (lay.collar_x + 0.9, low - 0.05), fontsize=7)
-    # The stroke: the piston face's travel, drawn in the extension chamber's row.
+    _note(ax, "exhaust manifold", (1.5, MANIFOLD_ID / 4), (1.3, low))
+    _note(ax, "rotor", (3.5, (lay.r_bore + lay.r_rotor) / 2), (3.0, low))
+    _note(ax, f"barrel cam (harmonic drive):\ngroove swept by the ball\nover S, contact at r = {sigfig(lay.r_cam)} in",
+          (lay.collar_x + 0.3, lay.r_collar - 0.1), (lay.collar_x + 1.25, low - 0.12))
+    # The stroke: the piston face's travel, dimensioned just above the housing.
     x0 = lay.piston_x(0.0)
-    ax.annotate("", xy=(x0 + lay.stroke, top - 0.1), xytext=(x0, top - 0.1), zorder=6,
+    y_s = lay.r_housing + 0.14
+    ax.annotate("", xy=(x0 + lay.stroke, y_s), xytext=(x0, y_s), zorder=6,
                 arrowprops=dict(arrowstyle="<|-|>", color="k", lw=0.6, shrinkA=0, shrinkB=0, mutation_scale=7))
     for xx in (x0, x0 + lay.stroke):
-        ax.plot([xx, xx], [lay.r_liner, top - 0.05], color="k", lw=0.4, ls=":")
-    ax.text(x0 + lay.stroke / 2 + 0.02, top - 0.13, f"S = {sigfig(lay.stroke)} in", fontsize=6.5, ha="center",
-            va="top", bbox=dict(facecolor="white", edgecolor="none", pad=0.5))
+        ax.plot([xx, xx], [lay.r_liner, y_s + 0.05], color="k", lw=0.4, ls=":")
+    ax.text(x0 + 0.66 * lay.stroke, y_s + 0.03, f"S = {sigfig(lay.stroke)} in", fontsize=SMALL, ha="center",
+            va="bottom")
     _dimensions(ax, lay, lay.length + 0.85)
-    ax.set_xlim(-1.0, lay.length + 2.0)
-    ax.set_ylim(low - 0.4, hi + 0.35)
+    ax.set_xlim(-1.3, lay.length + 2.0)
+    ax.set_ylim(low - 0.55, row_3 + 0.3)
     _inch_axes(ax)
     state = "extending" if extending else "retracting"
-    ax.set_title(f"One module, half-section to scale: piston at z = {sigfig(z)} in of S = {sigfig(lay.stroke)} in "
-                 f"(theta = {sigfig(theta.to('deg').m)} deg, {state})", fontsize=10)
-    _legend(ax, loc="lower right")
+    ax.set_title(f"One module, half-section to scale:\npiston at z = {sigfig(z)} in of S = {sigfig(lay.stroke)} in "
+                 f"(theta = {sigfig(theta.to('deg').m)} deg, {state})")
     fig.tight_layout()
+    _legend(ax, side="below", ncol=3)
     return fig
 
 
@@ -290,14 +293,15 @@ def _dimensions(ax, lay: ModuleLayout, x: float):
         ax.annotate("", xy=(xx, r), xytext=(xx, 0), arrowprops=dict(arrowstyle="-|>", color="k", lw=0.5,
                                                                      shrinkA=0, shrinkB=0, mutation_scale=6))
         value = f"r = {sigfig(r)}" if text == "cam r" else f"⌀{sigfig(2 * r)}"
-        ax.text(xx + 0.03, r, f"{text}\n{value} in", fontsize=7, va="bottom", ha="left", rotation=90)
+        ax.text(xx + 0.03, r, f"{text} {value} in", fontsize=SMALL, va="bottom", ha="left", rotation=90)
 
 
 def _legend(ax, **kw):
+    """The fluids' and the ports' key, under the drawing (off it)."""
     handles = [Patch(facecolor=SUPPLY, edgecolor="0.2", lw=0.4, label="fluid at supply pressure"),
                Patch(facecolor=EXHAUST, edgecolor="0.2", lw=0.4, label="fluid at exhaust pressure"),
                Patch(facecolor="white", edgecolor="0.2", ls="--", label="port shut at this angle")]
-    ax.legend(handles=handles, fontsize=6.5, framealpha=0.95, **kw)
+    legend_beside(ax, handles=handles, frameon=False, **kw)
 
 
 def module_section_summary(module: AxialModule, design: dict, theta=None, piston_length=PISTON_LENGTH) -> str:
@@ -326,6 +330,7 @@ def _positions(module: AxialModule, modules: int, theta):
     return [(p, theta - p, _inch(module.cam.displacement(theta - p))) for p in phases]
 
 
+@styled
 def draw_modules_on_rotor(module: AxialModule, design: dict, modules: int = 3, theta=ROTOR_ANGLE,
                           piston_length=PISTON_LENGTH, fig=None):
     """``modules`` modules in series on one rotor, to scale (in), each piston at its cam's displacement at ``theta``.
@@ -333,7 +338,7 @@ def draw_modules_on_rotor(module: AxialModule, design: dict, modules: int = 3, t
     Module k's cam is turned by the phase of :attr:`pmcalc.axial_module.Motor.phases`; its piston sits
     at ``module.cam.displacement(theta - phase)``, pressurised on the side its stroke direction says.
     """
-    fig = fig or plt.figure(figsize=(12, 2.9))
+    fig = fig or figure(2.6)
     ax = fig.subplots()
     lay = ModuleLayout.of(module, design, piston_length)
     total = modules * lay.length
@@ -343,23 +348,23 @@ def draw_modules_on_rotor(module: AxialModule, design: dict, modules: int = 3, t
         x = k * lay.length
         extending = float(module.cam.stroke_direction(float(angle.to("rad").m))) > 0
         _module(ax, lay, x, z, f"m{k}-", extending)
-        ax.text(x + lay.length / 2, top, f"module {k + 1}: cam turned {sigfig(phase.to('deg').m)} deg, "
+        ax.text(x + lay.length / 2, top, f"module {k + 1}: cam turned {sigfig(phase.to('deg').m)} deg\n"
                 f"z = {sigfig(z)} in, {'extending' if extending else 'retracting'}",
-                ha="center", va="bottom", fontsize=7.5)
+                ha="center", va="bottom", fontsize=SMALL)
     for k in range(modules + 1):  # the joints between modules (the rotor runs through)
         ax.plot([k * lay.length] * 2, [lay.r_rotor, lay.r_housing], color="k", lw=1.0)
     _flow_arrows(ax, -0.55, lay)
     _flow_arrows(ax, total + 0.1, lay)
-    ax.text(-0.6, -0.1, "rotor: supply in its bore (red), exhaust in the centralized manifold (blue) to the end "
-            "of the power section", fontsize=7, va="top")
+    ax.text(-0.6, -0.1, "rotor: supply in its bore (red), exhaust in the centralized manifold (blue)\nto the end "
+            "of the power section", fontsize=SMALL, va="top")
     ax.set_xlim(-0.8, total + 0.8)
-    ax.set_ylim(-0.75, top + 0.5)
+    ax.set_ylim(-1.25, top + 1.3)
     _inch_axes(ax)
     beta = module.cam.rise_angle.to("deg").m
-    ax.set_title(f"{modules} modules on one rotor at theta = {sigfig(theta.to('deg').m)} deg: cams turned by "
-                 f"beta/{modules} = {sigfig(beta / modules)} deg (half-section to scale)", fontsize=10)
-    _legend(ax, loc="lower right", ncol=3)
+    ax.set_title(f"{modules} modules on one rotor at theta = {sigfig(theta.to('deg').m)} deg: cams turned by\n"
+                 f"beta/{modules} = {sigfig(beta / modules)} deg (half-section to scale)")
     fig.tight_layout()
+    _legend(ax, side="below", ncol=3)
     return fig
 
 
@@ -409,6 +414,7 @@ def _scale(largest: float, length: float = 2.0) -> float:
     return next(f * decade for f in (1, 2, 2.5, 5, 10) if f * decade >= raw)
 
 
+@styled
 def draw_free_body(module: AxialModule, differential_pressure, rotary_speed, theta, design=None, fig=None):
     """The piston's free body (Figure 11) at ``theta``: p_1 A_p, p_2 A_p, m_p zddot and F_R, arrows to scale.
 
@@ -417,7 +423,7 @@ def draw_free_body(module: AxialModule, differential_pressure, rotary_speed, the
     is drawn as d'Alembert's force, -m_p zddot, dashed. Pressures are above the exhaust. The piston's
     radii are those of ``design`` (default :func:`pmcalc.axial_module.design`).
     """
-    fig = fig or plt.figure(figsize=(11, 3.6))
+    fig = fig or figure(3.4)
     ax = fig.subplots()
     body = _FreeBody.of(module, differential_pressure, rotary_speed, theta)
     lay = ModuleLayout.of(module, axial_design() if design is None else design)
@@ -452,7 +458,7 @@ def draw_free_body(module: AxialModule, differential_pressure, rotary_speed, the
             where, ha = (head + tail) / 2, "center"
         else:
             where, ha = (tail - 0.08, "right") if direction > 0 else (tail + 0.08, "left")
-        label = ax.text(where, y + (0.08 if length >= 1.2 else 0), f"{text} = {sigfig(f)} lbf", fontsize=8,
+        label = ax.text(where, y + (0.08 if length >= 1.2 else 0), f"{text} = {sigfig(f)} lbf", fontsize=SMALL,
                         color=color, va="bottom" if length >= 1.2 else "center", ha=ha, gid=f"{gid}-label")
         return ann, label
 
@@ -464,19 +470,20 @@ def draw_free_body(module: AxialModule, differential_pressure, rotary_speed, the
     # The cam's reaction on the ball, at its contact with the groove's flank.
     flank = BALL / 2 if body.reaction.m >= 0 else -BALL / 2  # the groove's flank the ball bears on
     arrow("F_R", body.reaction, xb + flank, -1, lay.r_cam, r"$F_R$", color="darkgreen")
-    xs = x1 + lay.sleeve + 0.9  # the force scale bar: 1 in of arrow
-    ax.plot([xs, xs + 1.0], [-0.25, -0.25], color="k", lw=2.5, solid_capstyle="butt", gid="force-scale")
-    ax.text(xs + 0.5, -0.31, f"force scale: 1 in = {sigfig(k)} lbf", fontsize=7.5, ha="center", va="top")
-    _note(ax, "piston land", (x0 + 0.4, lay.r_rotor + 0.1), (x0 + 0.4, -0.3), fontsize=7.5)
+    # the force scale bar, 1 in of arrow, at the top right (clear of the notes under the piston)
+    xs, ys = x1 + lay.sleeve + 0.8, lay.r_liner + 0.42
+    ax.plot([xs, xs + 1.0], [ys, ys], color="k", lw=2.5, solid_capstyle="butt", gid="force-scale")
+    ax.text(xs + 0.5, ys - 0.07, f"force scale: 1 in = {sigfig(k)} lbf", fontsize=SMALL, ha="center", va="top")
+    _note(ax, "piston land", (x0 + 0.4, lay.r_rotor + 0.1), (x0 + 0.4, -0.3))
     _note(ax, "ball transfer on the barrel cam\n(dotted: the cam, not in the free body)",
-          (xb, lay.r_cam - BALL / 2), (xb - 0.3, -0.33), fontsize=7.5)
+          (xb, lay.r_cam - BALL / 2), (xb - 0.3, -0.33))
     ax.set_xlim(x0 - 2.6, x1 + lay.sleeve + 2.8)
     ax.set_ylim(-0.7, lay.r_liner + 0.6)
     _inch_axes(ax, ylabel="radius [in]")
     state = "extending" if float(module.cam.stroke_direction(float(theta.to("rad").m))) > 0 else "retracting"
     ax.set_title(f"Piston free body at theta = {sigfig(theta.to('deg').m)} deg ({state}, z = {sigfig(z)} in), "
-                 f"{sigfig(differential_pressure.to('psi').m)} psi, {sigfig(rotary_speed.to('rpm').m)} rpm; "
-                 f"eq. (10): $p_1A_p - p_2A_p - F_R - m_p\\ddot z = 0$, +z to the right", fontsize=9.5)
+                 f"{sigfig(differential_pressure.to('psi').m)} psi, {sigfig(rotary_speed.to('rpm').m)} rpm;\n"
+                 f"eq. (10): $p_1A_p - p_2A_p - F_R - m_p\\ddot z = 0$, +z to the right")
     fig.tight_layout()
     return fig
 
@@ -501,6 +508,7 @@ def free_body_summary(module: AxialModule, differential_pressure, rotary_speed, 
 
 # --- Figure 13: the control volume -------------------------------------------------------------------------------
 
+@styled
 def draw_control_volume(module: AxialModule, design: dict, cv_design: dict, theta=None, fig=None):
     """The extension chamber as the control volume of eqs. (16)-(25), to scale (in) but for the clearance.
 
@@ -508,7 +516,7 @@ def draw_control_volume(module: AxialModule, design: dict, cv_design: dict, thet
     clearance (drawn exaggerated, its true value printed), the piston land and rotor gland lengths the
     leakage flows along, and the port area. The piston is at ``theta`` (default: mid-stroke).
     """
-    fig = fig or plt.figure(figsize=(11, 4.2))
+    fig = fig or figure(4.0)
     ax = fig.subplots()
     theta = _mid_stroke(module) if theta is None else theta
     lay = ModuleLayout.of(module, design, cv_design["piston_length"].value)
@@ -541,9 +549,9 @@ def draw_control_volume(module: AxialModule, design: dict, cv_design: dict, thet
     _rect(ax, port_x - 0.14, port_x, MANIFOLD_ID / 2, r_in - c, EXHAUST, lw=0.4, gid="exhaust-groove")
     # The ports through the valve block, and their flows (Q of eq. 25 through each, P_b beyond it).
     area = cv_design["port_area"].value.to("in**2").m
-    ports = {"supply": (0.62, SUPPLY, "$Q_{in}$", f"supply port (open): $P_b = P_s$\n"
+    ports = {"supply": (0.62, SUPPLY, "$Q_{in}$", f"supply port (open):\n$P_b = P_s$\n"
                                                    f"$A_0 \\leq A_{{max}}$ = {sigfig(area)} in$^2$"),
-             "exhaust": (0.92, "white", "$Q_{out}$", "exhaust port (shut at this angle):\n$P_b = P_e$")}
+             "exhaust": (0.92, "white", "$Q_{out}$", "exhaust port\n(shut at this angle):\n$P_b = P_e$")}
     for gid, (r, color, q, text) in ports.items():
         into = gid == "supply"
         ax.add_patch(Rectangle((-0.3, r), block + 0.3, PORT, facecolor=color, edgecolor="0.2", lw=0.6,
@@ -554,16 +562,19 @@ def draw_control_volume(module: AxialModule, design: dict, cv_design: dict, thet
                                     ls="-" if into else "--"), zorder=5)
         ax.text(0.25, y + PORT / 2 + 0.03, q, fontsize=8.5, va="bottom", ha="center", zorder=6,
                 bbox=dict(facecolor="white", edgecolor="none", pad=0.3))
-        ax.text(-0.65, y, text, fontsize=7, va="center", ha="right")
+        # beside its arrow's tail: the supply port's words down from it, the exhaust port's up
+        ax.text(-0.65, y + 0.06 if into else y - 0.06, text, fontsize=SMALL, va="top" if into else "bottom",
+                ha="right")
     # The control volume's boundary, dashed: the fluid between the block, the piston, the rotor and the liner.
     ax.add_patch(Rectangle((block, r_in - c), xp - block, r_out - r_in + c, fill=False, ls="--", lw=1.6,
                            edgecolor="k", zorder=6, gid="cv-boundary"))
     ax.text((block + xp) / 2, r_mid, "$P$", fontsize=12, ha="center", va="center", zorder=7)
     v0, area_p = cv_design["dead_volume"].value, module.piston_area
     volume = (v0 + area_p * module.cam.displacement(theta)).to("in**3")
-    _note(ax, f"control volume (dashed): $M = \\rho V$ at $P$\n$V = V_0 + A_p z$ = {sigfig(v0.to('in**3').m)} + "
+    notes_y = lay.r_housing + 0.62  # the row of notes above the housing
+    _note(ax, f"control volume (dashed):\n$M = \\rho V$ at $P$, $V = V_0 + A_p z$\n= {sigfig(v0.to('in**3').m)} + "
               f"{sigfig(area_p.to('in**2').m)} × {sigfig(z)} = {sigfig(volume.m)} in$^3$",
-          ((block + xp) / 2, r_out - 0.05), (block - 0.2, lay.r_housing + 0.45), fontsize=7.5)
+          ((block + xp) / 2, r_out - 0.05), (block - 0.5, notes_y))
     # Leakage paths.
     leak = dict(arrowstyle="-|>", color="darkorange", lw=1.3)
     for r in (r_out - c / 2, r_in - c / 2):
@@ -572,26 +583,29 @@ def draw_control_volume(module: AxialModule, design: dict, cv_design: dict, thet
                 zorder=6)
     ax.annotate("", xy=(port_x - 0.07, MANIFOLD_ID / 2 - 0.05), xytext=(port_x - 0.07, r_in - c / 2),
                 arrowprops=leak, zorder=6)
-    _note(ax, f"leakage $Q_l$ to the other chamber\nalong the land, $L_l$ = {sigfig(lay.piston)} in",
-          (xp + lay.piston * 0.7, r_out - c / 2), (xp + lay.piston * 0.7, lay.r_housing + 0.45), fontsize=7)
-    _note(ax, "and along the rotor", (xp + lay.piston * 0.9, r_in - c / 2), (xp + lay.piston + 0.55, -0.3),
-          fontsize=7)
+    _note(ax, f"leakage $Q_l$ to the\nother chamber along\nthe land, $L_l$ = {sigfig(lay.piston)} in",
+          (xp + lay.piston * 0.7, r_out - c / 2), (xp + lay.piston * 0.85, notes_y))
+    _note(ax, "and along the rotor", (xp + lay.piston * 0.9, r_in - c / 2), (xp + lay.piston + 0.55, -0.3))
     _note(ax, f"leakage to the exhaust manifold\nacross the rotor gland, {sigfig(gland)} in",
-          (block - gland / 2, r_in - c / 2), (block - gland / 2, -0.33), fontsize=7)
-    _note(ax, f"piston, z = {sigfig(z)} in", (xp + 0.6, r_mid), (xp + 0.6, -0.3), fontsize=7)
-    ax.text(x_end - 0.05, r_in + 0.05, "other chamber", fontsize=7, ha="right", va="bottom")
-    for text, r in (("housing", (lay.r_liner_out + lay.r_housing) / 2), ("liner", (r_out + lay.r_liner_out) / 2),
-                    ("rotor", (MANIFOLD_ID / 2 + r_in) / 2), ("exhaust manifold in the rotor", MANIFOLD_ID / 4)):
-        ax.text(x_end - 0.05, r, text, fontsize=6.5, ha="right", va="center")
-    ax.text(0.05, r_in + 0.04, "valve block", fontsize=6.5, ha="left", va="bottom",
-            bbox=dict(facecolor="white", edgecolor="none", pad=0.3))
-    ax.text(x_end + 0.1, r_out - c / 2, f"radial clearance $c_r$ = {sigfig(c_true)} in\n"
-            f"(drawn {sigfig(c / c_true)}× larger)", fontsize=7.5, va="center", ha="left", gid="clearance-label")
-    ax.set_xlim(-2.8, x_end + 1.6)
-    ax.set_ylim(-0.6, lay.r_housing + 0.8)
+          (block - gland / 2, r_in - c / 2), (block - gland / 2, -0.33))
+    ax.text(xp + lay.piston / 2, r_mid, f"piston, z = {sigfig(z)} in", fontsize=SMALL, ha="center", va="center",
+            zorder=7)
+    ax.text((xp + lay.piston + x_end) / 2, r_mid, "other\nchamber", fontsize=SMALL, ha="center", va="center")
+    # the thin bands named beside the drawing, the wide ones in them
+    _note(ax, "housing", (x_end - 0.15, (lay.r_liner_out + lay.r_housing) / 2), (x_end + 0.35, lay.r_housing + 0.45),
+          ha="left")
+    _note(ax, "liner", (x_end - 0.3, (r_out + lay.r_liner_out) / 2), (x_end + 0.35, lay.r_housing + 0.2),
+          ha="left")
+    for text, r in (("rotor", (MANIFOLD_ID / 2 + r_in) / 2), ("exhaust manifold in the rotor", MANIFOLD_ID / 4)):
+        ax.text(x_end - 0.05, r, text, fontsize=SMALL, ha="right", va="center")
+    _note(ax, "valve block", (-0.25, r_in + 0.05), (-1.25, -0.6))
+    ax.text(x_end + 0.1, r_out - c / 2 - 0.15, f"radial clearance\n$c_r$ = {sigfig(c_true)} in\n"
+            f"(drawn {sigfig(c / c_true)}× larger)", fontsize=SMALL, va="center", ha="left", gid="clearance-label")
+    ax.set_xlim(-2.8, x_end + 1.75)
+    ax.set_ylim(-0.75, notes_y + 0.4)
     _inch_axes(ax)
     ax.set_title(f"The extension chamber as a control volume (eqs. 16-25) at theta = {sigfig(theta.to('deg').m)} "
-                 f"deg; to scale but for the clearance", fontsize=10)
+                 f"deg;\nto scale but for the clearance")
     fig.tight_layout()
     return fig
 

@@ -12,7 +12,7 @@ import pandas as pd
 
 from ...core.units import sigfig
 from ..tables import markdown
-from .common import mark_ratings
+from .common import LABEL, SMALL, figure, mark_ratings, styled
 
 
 def _q(x, unit: str, sig: int = 3, label: str | None = None) -> str:
@@ -49,13 +49,14 @@ def spec_table(sheets: dict):
     return markdown(frame)
 
 
+@styled
 def draw_handbook_chart(data: dict, sheet, fig=None):
     """The handbook chart of one motor (``data`` of :func:`pmcalc.spec_sheet.handbook_chart_data`, ``sheet`` its
     :class:`~pmcalc.spec_sheet.SpecSheet`). Top: torque (left axis, solid) and speed (right axis, dashed) against
     differential pressure, a colour per flow; bottom: shaft power (left, solid) and overall efficiency (right,
     dashed). The rating is marked at 20 C (dashed) and 300 C (dotted, where the motor has one), the stall (the PDM's)
     as a red line; the legends sit above the panels, off the data."""
-    fig = fig or plt.figure(figsize=(7.5, 7.6))
+    fig = fig or figure(7.6)
     top, bottom = fig.subplots(2, 1, sharex=True)
     top_r, bottom_r = top.twinx(), bottom.twinx()
     dp = data["pressures"].to("psi").m
@@ -75,26 +76,25 @@ def draw_handbook_chart(data: dict, sheet, fig=None):
         ax.grid(True, alpha=0.3)
     top.plot([], [], color="k", lw=1.8, label="torque (left)")
     top.plot([], [], color="k", lw=1.4, ls="--", label="speed (right)")
-    top.legend(fontsize=9, ncol=4, loc="lower left", bbox_to_anchor=(0.0, 1.02), frameon=False)
+    top.legend(fontsize=SMALL, ncol=4, loc="lower left", bbox_to_anchor=(0.0, 1.02), frameon=False)
     marks = [h for h in bottom.get_lines() if not h.get_label().startswith("_")]
     bottom.plot([], [], color="k", lw=1.8, label="power (left)")
     bottom.plot([], [], color="k", lw=1.4, ls="--", label="efficiency (right)")
-    bottom.legend(handles=[*marks, *bottom.get_lines()[-2:]], fontsize=9, ncol=3, loc="lower left",
+    bottom.legend(handles=[*marks, *bottom.get_lines()[-2:]], fontsize=SMALL, ncol=3, loc="lower left",
                   bbox_to_anchor=(0.0, 1.02), frameon=False)
-    top.set_ylabel("torque [ft·lbf]", fontsize=10)
-    top_r.set_ylabel("speed [rpm]", fontsize=10)
-    bottom.set_ylabel("shaft power [hp]", fontsize=10)
-    bottom_r.set_ylabel("overall efficiency", fontsize=10)
-    bottom.set_xlabel("differential pressure [psi]", fontsize=10)
+    top.set_ylabel("torque [ft·lbf]")
+    top_r.set_ylabel("speed [rpm]")
+    bottom.set_ylabel("shaft power [hp]")
+    bottom_r.set_ylabel("overall efficiency")
+    bottom.set_xlabel("differential pressure [psi]")
     marks_psi = [r.pressure.to("psi").m for r in ratings.values() if r.rated]
     if sheet.stall_pressure is not None:
         marks_psi.append(sheet.stall_pressure.to("psi").m)
     top.set_xlim(0, 1.05 * max(float(np.max(dp)), *marks_psi))
     for ax in (top, top_r, bottom, bottom_r):
         ax.set_ylim(0, None)
-        ax.tick_params(labelsize=9)
     bottom_r.set_ylim(0, 1)
-    fig.suptitle(f"{sheet.motor}: water at 20 C", fontsize=11)
+    fig.suptitle(f"{sheet.motor}: water at 20 C", fontsize=LABEL + 1)
     fig.tight_layout()
     return fig
 

@@ -16,7 +16,6 @@ code: these functions take its results and only draw and print them.
 
 from __future__ import annotations
 
-import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
@@ -27,7 +26,7 @@ from ...housing import HousingComparison
 from ...kinematics import law_title
 from ...swashplate import RippleSweep, SwashPlateMotor
 from ..tables import markdown
-from .common import deg_axis
+from .common import deg_axis, figure, legend_below, legend_beside, quiet_xlabel, styled
 
 PISTON_COUNTS = tuple(range(3, 13))
 MODULES = (1, 2, 3, 4)
@@ -40,10 +39,12 @@ def _ft(q) -> str:
 
 # --- Figure 4b: the swash-plate motor -------------------------------------------------------------
 
+@styled
 def draw_swash(motor: SwashPlateMotor, differential_pressure, sweep: RippleSweep, fig=None):
-    """(a) torque of each piston and their sum against barrel angle; (b) the ``sweep`` of ripple against count."""
-    fig = fig or plt.figure(figsize=(11, 4.2))
-    ax, bx = fig.subplots(1, 2)
+    """(a) torque of each piston and their sum against barrel angle; (b) the ``sweep`` of ripple against count;
+    (a) above (b), the legends beside them."""
+    fig = fig or figure(5.4)
+    ax, bx = fig.subplots(2, 1)
     th = Q_(np.linspace(0, 360, 1441), "deg")
     each = motor.piston_torque(th, differential_pressure).to("in*lbf").m
     for i, row in enumerate(each):
@@ -55,15 +56,15 @@ def draw_swash(motor: SwashPlateMotor, differential_pressure, sweep: RippleSweep
     deg_axis(ax)
     ax.set(xlabel=r"barrel angle $\theta$ [deg]", ylabel="torque [in·lbf]",
            title=f"(a) torque generation at {sigfig(differential_pressure.to('psi').m)} psi")
-    ax.legend(fontsize=8, loc="center right")
     counts = np.array(sweep.pistons)
     bx.bar(counts, 100 * np.array(sweep.ripple), color=["C0" if n % 2 else "C1" for n in counts])
     bx.plot(counts, 100 * np.array(sweep.closed_form), "k_", ms=14, label="closed form")
     bx.set(xlabel="number of pistons $n_p$", ylabel="torque ripple (max - min)/mean [%]",
            title="(b) ripple: odd (blue) against even (orange) counts", xticks=counts)
-    bx.legend(fontsize=8)
     bx.grid(True, axis="y", alpha=0.3)
     fig.tight_layout()
+    legend_beside(ax)
+    legend_beside(bx)
     return fig
 
 
@@ -87,9 +88,10 @@ def swash_summary(motor: SwashPlateMotor, differential_pressures, sweep: RippleS
 
 # --- the housing: why the swash plate is defeated ---------------------------------------------------
 
+@styled
 def draw_housing(comparison: HousingComparison, fig=None):
-    """Horizontal bars of the torques in the comparison, the requirement as a line."""
-    fig = fig or plt.figure(figsize=(9, 3.6))
+    """Horizontal bars of the torques in the comparison, the requirement as a line (its legend under the axes)."""
+    fig = fig or figure(4.6)
     ax = fig.subplots()
     rows = (comparison.requirement, *comparison.entries)[::-1]
     labels = [f"{e.motor}\n{e.condition}" for e in rows]
@@ -100,10 +102,9 @@ def draw_housing(comparison: HousingComparison, fig=None):
                label="requirement (sec. 2)")
     ax.set_xscale("log")
     ax.set(xlabel="mean torque [ft·lbf] (log scale)", title="Torque in a 2-7/8 in housing")
-    ax.tick_params(axis="y", labelsize=7)
-    ax.legend(fontsize=8, loc="lower right")
     ax.grid(True, axis="x", alpha=0.3, which="both")
     fig.tight_layout()
+    legend_beside(ax, side="below")
     return fig
 
 
@@ -117,10 +118,12 @@ def housing_table(comparison: HousingComparison):
 
 # --- Figure 12: the contact --------------------------------------------------------------------------
 
+@styled
 def draw_contact(frictions=FRICTIONS, highlight: float = 0.05, fig=None):
-    """F_T / F_A (eq. 14) and the drive efficiency against pressure angle, several mu."""
-    fig = fig or plt.figure(figsize=(11, 4.2))
-    ax, bx = fig.subplots(1, 2)
+    """F_T / F_A (eq. 14) and the drive efficiency against pressure angle, several mu: (a) above (b), one legend
+    under both."""
+    fig = fig or figure(5.6)
+    ax, bx = fig.subplots(2, 1, sharex=True)
     phi = np.linspace(0, 80, 801)
     for mu in frictions:
         ratio = forces.tangential_force(Q_(1, "lbf"), Q_(phi, "deg"), mu).to("lbf").m
@@ -135,14 +138,14 @@ def draw_contact(frictions=FRICTIONS, highlight: float = 0.05, fig=None):
         a.axvspan(0, lam, color="crimson", alpha=0.15, label=f"self-locking at mu = {highlight:g}")
         a.grid(True, alpha=0.3)
         a.set_xlim(0, 80)
-        a.set_xlabel(r"pressure angle $\phi$ [deg]")
+    quiet_xlabel(ax, r"pressure angle $\phi$ [deg]")
+    bx.set_xlabel(r"pressure angle $\phi$ [deg]")
     ax.axhline(0, color="0.3", lw=0.8)
     ax.set_ylim(-0.5, 5)
     ax.set(ylabel=r"$F_T / F_A$", title="(a) eq. (14): tangential over axial force")
     bx.set_ylim(-0.5, 1.0)
     bx.set(ylabel=r"$F_T(\mu)/F_T(0)$", title="(b) drive efficiency; dots at 45 deg + atan(mu)/2")
-    ax.legend(fontsize=7, loc="upper left")
-    fig.tight_layout()
+    legend_below(fig, *ax.get_legend_handles_labels(), ncol=3)
     return fig
 
 
@@ -169,10 +172,11 @@ def _cases(module: AxialModule, speed, high_speed):
     )
 
 
+@styled
 def draw_module(module: AxialModule, differential_pressure, speed, high_speed, fig=None):
-    """(a) axial force and (b) torque of one module against rotor angle."""
-    fig = fig or plt.figure(figsize=(11, 4.4))
-    ax, bx = fig.subplots(1, 2)
+    """(a) axial force and (b) torque of one module against rotor angle, (a) above (b), the legends beside them."""
+    fig = fig or figure(5.6)
+    ax, bx = fig.subplots(2, 1, sharex=True)
     th = Q_(np.linspace(0, 360, 1441), "deg")
     for w, ls in ((Q_(0, "rpm"), "-"), (speed, "--"), (high_speed, ":")):
         ax.plot(th.m, module.axial_force(th, differential_pressure, w).to("lbf").m, ls=ls,
@@ -184,15 +188,14 @@ def draw_module(module: AxialModule, differential_pressure, speed, high_speed, f
                label=r"$\Delta p\,D/2\pi$")
     for a in (ax, bx):
         deg_axis(a)
-        a.set_xlabel(r"rotor angle $\theta$ [deg]")
         a.axhline(0, color="0.3", lw=0.6)
+    quiet_xlabel(ax, r"rotor angle $\theta$ [deg]")
+    bx.set_xlabel(r"rotor angle $\theta$ [deg]")
     ax.set(ylabel="axial force on the cam $F_A$ [lbf]", title="(a) eq. (11), piston double-acting")
     bx.set(ylabel="torque $T$ [ft·lbf]", title=f"(b) eq. (15) at {sigfig(differential_pressure.to('psi').m)} psi")
-    ax.legend(fontsize=8)
-    top = module.torque(th, differential_pressure, high_speed, 0.0).to("ft*lbf").m.max()
-    bx.set_ylim(top=1.6 * top)
-    bx.legend(fontsize=7, loc="upper center", ncol=2)
     fig.tight_layout()
+    legend_beside(ax)
+    legend_beside(bx)
     return fig
 
 
@@ -227,11 +230,13 @@ def module_cases_table(module: AxialModule, differential_pressure, speed, high_s
 
 # --- motors of phased modules --------------------------------------------------------------------------
 
+@styled
 def draw_phased_motors(module: AxialModule, differential_pressure, speed, start_friction: float, modules=MODULES,
                        fig=None):
-    """(a) rotor torque running at speed and (b) starting torque at rest with ``start_friction``, 1-4 modules."""
-    fig = fig or plt.figure(figsize=(11, 4.4))
-    ax, bx = fig.subplots(1, 2, sharey=True)
+    """(a) rotor torque running at speed and (b) starting torque at rest with ``start_friction``, 1-4 modules; (a)
+    above (b), the legend beside them."""
+    fig = fig or figure(5.2)
+    ax, bx = fig.subplots(2, 1, sharex=True, sharey=True)
     beta = module.cam.rise_angle.to("deg").m
     th = Q_(np.linspace(0, 2 * beta, 1201), "deg")
     for n in modules:
@@ -242,13 +247,15 @@ def draw_phased_motors(module: AxialModule, differential_pressure, speed, start_
     for a in (ax, bx):
         deg_axis(a, 2 * beta, beta / 4)
         a.axhline(0, color="0.3", lw=0.8)
-        a.set_xlabel(r"rotor angle $\theta$ [deg] (one rise-return period)")
-    ax.set(ylabel="rotor torque [ft·lbf]",
+        a.set_ylabel("rotor torque [ft·lbf]")
+    quiet_xlabel(ax, r"rotor angle $\theta$ [deg] (one rise-return period)")
+    bx.set_xlabel(r"rotor angle $\theta$ [deg] (one rise-return period)")
+    ax.set(
            title=f"(a) running at {sigfig(speed.to('rpm').m)} rpm, {sigfig(differential_pressure.to('psi').m)} psi, "
                  f"mu = {module.friction:g}")
     bx.set(title=f"(b) at rest: starting torque, mu = {start_friction:g}")
-    ax.legend(title="modules", fontsize=8)
     fig.tight_layout()
+    legend_beside(ax, title="modules")
     return fig
 
 

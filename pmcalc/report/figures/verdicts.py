@@ -7,11 +7,11 @@ print them.
 
 from __future__ import annotations
 
-import matplotlib.pyplot as plt
 import pandas as pd
 
 from ...core.units import sigfig
 from ..tables import markdown
+from .common import figure, legend_beside, styled
 
 #: The headline figure's line style per motor, so that each stays visible where curves run close.
 STYLES = {"PDM 288-56-3": dict(color="0.45", lw=2.2, ls="-"), "paper's design": dict(color="C0", ls="-", marker="o"),
@@ -37,11 +37,12 @@ def verdict_table_html(rows: list[dict]):
     return HTML(frame.to_html(index=False, escape=False, classes=["table", "verdicts"], border=0))
 
 
+@styled
 def draw_headline(curves: dict, required, fig=None):
     """Mean torque against differential pressure at the design speed and 20 C (``curves`` of
     :func:`pmcalc.verdicts.headline_curves`), the requirement's torque (``required``: (without, with its margin),
     ft*lbf quantities) as a band, and each motor's rating at 20 C (filled marker on its curve) and 300 C (open)."""
-    fig = fig or plt.figure(figsize=(8, 5))
+    fig = fig or figure(5.0)
     ax = fig.subplots()
     lo, hi = (float(q.to("ft*lbf").m) for q in required)
     ax.axhspan(lo, hi, color="crimson", alpha=0.12, label=f"requirement: {lo:.0f}-{hi:.0f} ft·lbf")
@@ -60,8 +61,8 @@ def draw_headline(curves: dict, required, fig=None):
     ax.set(xlabel="differential pressure [psi]", ylabel="mean torque [ft·lbf]", xlim=(0, None), ylim=(0, None),
            title="Torque against differential pressure, 200 rpm, water at 20 C")
     ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=8, loc="upper left")
     fig.tight_layout()
+    legend_beside(ax, side="below", ncol=2)
     return fig
 
 
