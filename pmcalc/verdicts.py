@@ -293,6 +293,25 @@ def judge(claim: int, name: str) -> Verdict:
     """Claim ``claim`` (1-6) for the design ``name`` (a key of :func:`designs`)."""
     if claim not in CLAIMS:
         raise ValueError(f"claim = {claim!r} is outside the valid range: the paper's claims 1-6")
+    chapters = CLAIMS[claim][1]
+    # claim 6 is judged on the drilling record alone: no control-volume point to solve
+    if claim == 6:
+        v = vibration(name)
+        key = (f"bit peak {sigfig(v['bit_peak'], 3)} rad/s² ({sigfig(v['bit_share'], 2)} of its limit), housing peak "
+               f"{sigfig(v['housing_peak'], 3)} rad/s² ({sigfig(v['housing_share'], 2)}) drilling at "
+               f"{v['conditions']}; no lateral excitation (the rotor is concentric)")
+        b = f"severity {_range(*v['band'], digits=2)} of the limit"
+        if not v["drills"]:
+            return Verdict(6, name, "Not confirmed", key, b, "it stalls at its rating at the chapter's conditions",
+                           chapters)
+        if v["band"][1] < 1:
+            return Verdict(6, name, "Confirmed", key, b, "laterally none; torsionally its bit's and housing's peak "
+                           "accelerations stay below the limits over their ranges and the assumed rotor inertia "
+                           "(the limits rest on one field report and a judgement for the electronics)", chapters)
+        if v["severity"] < 1:
+            return Verdict(6, name, "Qualified", key, b, "below the limits at their central values, above them over "
+                           "part of their ranges", chapters)
+        return Verdict(6, name, "Not confirmed", key, b, "its peak torsional acceleration exceeds a limit", chapters)
     j = judging_point(name)
     n, pe = _point()
     dp = j.differential_pressure
@@ -300,7 +319,6 @@ def judge(claim: int, name: str) -> Verdict:
     req_cold = design_mod.report_requirement(Q_(20, "degC"))
     need = Q_(req_cold.torque, "N*m")
     t_cold, t_hot = j.cold.mean_torque, j.hot.mean_torque
-    chapters = CLAIMS[claim][1]
     torque_band = lambda t: _range(*band(name, t, lambda r: r.mean_torque.to("ft*lbf").m)[:2], " ft·lbf")  # noqa
     if claim in (1, 4):
         meets = min(t_cold, t_hot) >= need * (1 - 1e-9)
@@ -369,23 +387,6 @@ def judge(claim: int, name: str) -> Verdict:
                            "steels and M50 tracks checked at temperature; the clearance's change with temperature "
                            "is outside the model", chapters)
         return Verdict(5, name, "Not confirmed", key, b, "no rating at 300 C", chapters)
-    if claim == 6:
-        v = vibration(name)
-        key = (f"bit peak {sigfig(v['bit_peak'], 3)} rad/s² ({sigfig(v['bit_share'], 2)} of its limit), housing peak "
-               f"{sigfig(v['housing_peak'], 3)} rad/s² ({sigfig(v['housing_share'], 2)}) drilling at "
-               f"{v['conditions']}; no lateral excitation (the rotor is concentric)")
-        b = f"severity {_range(*v['band'], digits=2)} of the limit"
-        if not v["drills"]:
-            return Verdict(6, name, "Not confirmed", key, b, "it stalls at its rating at the chapter's conditions",
-                           chapters)
-        if v["band"][1] < 1:
-            return Verdict(6, name, "Confirmed", key, b, "laterally none; torsionally its bit's and housing's peak "
-                           "accelerations stay below the limits over their ranges and the assumed rotor inertia "
-                           "(the limits rest on one field report and a judgement for the electronics)", chapters)
-        if v["severity"] < 1:
-            return Verdict(6, name, "Qualified", key, b, "below the limits at their central values, above them over "
-                           "part of their ranges", chapters)
-        return Verdict(6, name, "Not confirmed", key, b, "its peak torsional acceleration exceeds a limit", chapters)
     raise AssertionError(f"claim {claim} has no judgement")  # pragma: no cover - every claim is judged above
 
 
