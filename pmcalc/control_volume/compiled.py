@@ -16,7 +16,8 @@ code on disk beside this module, so only the first run on a machine compiles (so
 :func:`integrate` follows this file: after a change to ``pmcalc/numerics/radau.py`` alone, delete
 ``__pycache__/compiled.integrate-*`` (numba does not see it).
 
-The parameters travel in one float array whose layout is defined once, by :data:`LAYOUT`.
+The parameters travel in one float array whose layout is defined once, by :data:`LAYOUT`; the kernels read its
+slots by name (:func:`slot`'s constants, ``p[I_OMEGA]``), never by a number.
 """
 
 from __future__ import annotations
@@ -28,23 +29,74 @@ from numba import njit
 
 from . import kernels as k
 
-#: The positions of the parameters in the array the kernels read (built by :func:`pack`).
+#: The constants of one gap in its block of the parameter array, in :func:`gap`'s order (:meth:`.gaps.Gap.packed`
+#: builds them; :func:`pack_gap` from names): the scales kx (X = kx |dp|) and kq (Q = kq Re), the laminar
+#: (f Re) L / D_h, the entrance and exit loss K, the ln Re table's start u0 and step h, the X where the table starts
+#: (below it the closed form), the gap law (:data:`GAP_TABLE` ...). A Bingham plastic's gap (:data:`GAP_BINGHAM`)
+#: holds its conductance, its yield's pressure difference and its loss in the first three (:data:`GAP_G`,
+#: :data:`GAP_A`, :data:`GAP_LOSS`).
+GAP_FIELDS = ("kx", "kq", "lam", "K", "u0", "h", "xlow", "mode")
+#: The gaps' blocks of the parameter array, by prefix: the gap across the piston, the gland, a second gap across
+#: (the rotary module's hub; a shut gap where there is none).
+GAPS = ("p_", "g_", "b_")
+#: The positions of the parameters in the array the kernels read (built by :func:`pack`), the one definition of the
+#: layout: the kernels read it through the slot constants below (``p[I_S]``, ``p[I_PISTON_GAP + GAP_MODE]``), so
+#: that the packer and the reader cannot disagree; numba takes module-level ints as compile-time constants.
 LAYOUT = ("law", "S", "m", "A", "V0", "period", "A_max", "r0", "r1", "rr", "t0", "t1", "tr", "k", "p_cr", "P_s",
           "P_e", "omega", "drag", "K0", "K1", "p_v", "x_g0", "n_g", "K_c", "floor",
-          "p_kx", "p_kq", "p_lam", "p_K", "p_u0", "p_h", "p_xlow", "p_mode",
-          "g_kx", "g_kq", "g_lam", "g_K", "g_u0", "g_h", "g_xlow", "g_mode",
-          "b_kx", "b_kq", "b_lam", "b_K", "b_u0", "b_h", "b_xlow", "b_mode")
+          *(prefix + name for prefix in GAPS for name in GAP_FIELDS))
 LAWS = ("harmonic", "cycloidal", "polynomial345")
 #: The gap laws: the tabulated regimes, the laminar annulus, a shut gap, a Bingham plastic's laminar slot flow.
 GAP_TABLE, GAP_LAMINAR, GAP_SHUT, GAP_BINGHAM = 0.0, 1.0, 2.0, 3.0
 
 
+def slot(name: str) -> int:
+    """The position of the parameter ``name`` in :data:`LAYOUT` (the slot constants' one source)."""
+    if name not in LAYOUT:
+        raise KeyError(f"compiled parameter {name!r} is not one of LAYOUT's {LAYOUT}")
+    return LAYOUT.index(name)
+
+
+#: The slots of the parameter array: ``I_`` and the name of :data:`LAYOUT` in capitals (a test holds every name to
+#: its constant). The cam law (:data:`LAWS`' index), its stroke, its harmonics; the swept area, the dead volume,
+#: the ports' period, their full area, the rise's and the return's windows (start, end, ramp); the orifice's
+#: C_d sqrt(2 / rho), its critical pressure; the supply and exhaust pressures, the rotary speed, the walls' drag;
+#: the chamber fluid's modulus (:func:`pmcalc.equations.chamber_fluid`'s K_0, K_1, p_v, x_g0, n_g, K_c, its floor).
+I_LAW, I_S, I_M, I_A, I_V0 = slot("law"), slot("S"), slot("m"), slot("A"), slot("V0")
+I_PERIOD, I_A_MAX, I_R0, I_R1, I_RR = slot("period"), slot("A_max"), slot("r0"), slot("r1"), slot("rr")
+I_T0, I_T1, I_TR, I_K, I_P_CR = slot("t0"), slot("t1"), slot("tr"), slot("k"), slot("p_cr")
+I_P_S, I_P_E, I_OMEGA, I_DRAG = slot("P_s"), slot("P_e"), slot("omega"), slot("drag")
+I_K0, I_K1, I_P_V, I_X_G0 = slot("K0"), slot("K1"), slot("p_v"), slot("x_g0")
+I_N_G, I_K_C, I_FLOOR = slot("n_g"), slot("K_c"), slot("floor")
+#: The first slot of each gap's block (:data:`GAPS`): the gap across the piston, the gland, the second gap across.
+I_PISTON_GAP, I_GLAND, I_SECOND_GAP = slot("p_kx"), slot("g_kx"), slot("b_kx")
+#: A gap's constants within its block (:data:`GAP_FIELDS`): ``p[block + GAP_MODE]``.
+GAP_KX, GAP_KQ, GAP_LAM, GAP_K = (GAP_FIELDS.index(name) for name in ("kx", "kq", "lam", "K"))
+GAP_U0, GAP_H, GAP_XLOW, GAP_MODE = (GAP_FIELDS.index(name) for name in ("u0", "h", "xlow", "mode"))
+#: A Bingham plastic's gap: its conductance g, yield's pressure difference a and loss k in the block's first slots.
+GAP_G, GAP_A, GAP_LOSS = GAP_KX, GAP_KQ, GAP_LAM
+#: The cam laws' codes in the ``law`` slot (their index in :data:`LAWS`).
+LAW_HARMONIC, LAW_CYCLOIDAL, LAW_POLYNOMIAL345 = (LAWS.index(name) for name in ("harmonic", "cycloidal",
+                                                                                   "polynomial345"))
+
+
 def pack(values: dict) -> np.ndarray:
-    """The parameter array from a dict keyed by :data:`LAYOUT` (every key required)."""
+    """The parameter array from a dict keyed by :data:`LAYOUT` (every key required, no other)."""
     missing = set(LAYOUT) - set(values)
     if missing:
         raise KeyError(f"missing compiled parameters {sorted(missing)}")
+    unknown = set(values) - set(LAYOUT)
+    if unknown:
+        raise KeyError(f"compiled parameters {sorted(unknown)} are not in LAYOUT, whose names are {LAYOUT}")
     return np.array([float(values[name]) for name in LAYOUT])
+
+
+def pack_gap(values: dict) -> np.ndarray:
+    """A gap's constants (its block of :func:`pack`'s array, :func:`gap`'s input) from a dict keyed by
+    :data:`GAP_FIELDS` (every key required, no other)."""
+    if set(values) != set(GAP_FIELDS):
+        raise KeyError(f"gap constants {sorted(values)} must be exactly GAP_FIELDS' {GAP_FIELDS}")
+    return np.array([float(values[name]) for name in GAP_FIELDS])
 
 
 # --- the model -------------------------------------------------------------------------------------------------
@@ -56,9 +108,9 @@ def _kinematics(law, S, m, th):
     sign = 1.0
     if psi > beta:
         psi, sign = 2 * beta - psi, -1.0  # the return mirrors the rise
-    if law == 0:
+    if law == LAW_HARMONIC:
         return k.rise_z_harmonic(S, m, psi), sign * k.rise_v_harmonic(S, m, psi)
-    if law == 1:
+    if law == LAW_CYCLOIDAL:
         return k.rise_z_cycloidal(S, m, psi), sign * k.rise_v_cycloidal(S, m, psi)
     return k.rise_z_polynomial345(S, m, psi), sign * k.rise_v_polynomial345(S, m, psi)
 
@@ -120,26 +172,27 @@ def _bingham(g, a, k, dp):
 
 @njit(cache=True)
 def gap(p, o, lr, sl, dp):
-    """(Q, dQ/d dp) of a gap whose constants start at p[o] (kx, kq, lam, K, u0, h, x_low, mode); for a Bingham
-    plastic (mode GAP_BINGHAM) p[o] is the laminar conductance g, p[o + 1] the yield's pressure difference a and
-    p[o + 2] the entrance and exit loss k = K_g rho / (2 (W_g c_r)^2): the friction's share y of dp passes
-    Q = g y (1 - 3/2 a/y + 1/2 (a/y)^3) above a, none below (Buckingham-Reiner), and dp = y + k Q^2, solved for y."""
-    mode = p[o + 7]
+    """(Q, dQ/d dp) of a gap whose constants start at p[o] (:data:`GAP_FIELDS`: kx, kq, lam, K, u0, h, x_low, mode);
+    for a Bingham plastic (mode GAP_BINGHAM) p[o + GAP_G] is the laminar conductance g, p[o + GAP_A] the yield's
+    pressure difference a and p[o + GAP_LOSS] the entrance and exit loss k = K_g rho / (2 (W_g c_r)^2): the
+    friction's share y of dp passes Q = g y (1 - 3/2 a/y + 1/2 (a/y)^3) above a, none below (Buckingham-Reiner), and
+    dp = y + k Q^2, solved for y."""
+    mode = p[o + GAP_MODE]
     if mode == GAP_SHUT:
         return 0.0, 0.0
     if mode == GAP_BINGHAM:
-        return _bingham(p[o], p[o + 1], p[o + 2], dp)
-    kx, kq, lam, K = p[o], p[o + 1], p[o + 2], p[o + 3]
+        return _bingham(p[o + GAP_G], p[o + GAP_A], p[o + GAP_LOSS], dp)
+    kx, kq, lam, K = p[o + GAP_KX], p[o + GAP_KQ], p[o + GAP_LAM], p[o + GAP_K]
     if mode == GAP_LAMINAR:
         g = kq * kx / lam
         return g * dp, g
     X = kx * abs(dp)
-    if X <= p[o + 6]:
+    if X <= p[o + GAP_XLOW]:
         root = math.sqrt(lam * lam + 4 * K * X)
         re = 2 * X / (lam + root)
         dre = 1 / root
     else:
-        u0, h = p[o + 4], p[o + 5]
+        u0, h = p[o + GAP_U0], p[o + GAP_H]
         s = (math.log(X) - u0) / h
         i = min(int(s), lr.shape[0] - 2)
         t = s - i
@@ -165,10 +218,10 @@ def gap_flows(p, lr, sl, dp):
 
 @njit(cache=True)
 def _beta(p, P):
-    if P <= p[25]:
-        return k.beta_e(p[25], p[19], p[20], p[16], p[21], p[22], p[23], p[24]), 0.0
-    return (k.beta_e(P, p[19], p[20], p[16], p[21], p[22], p[23], p[24]),
-            k.beta_e_slope(P, p[19], p[20], p[16], p[21], p[22], p[23], p[24]))
+    K0, K1, P_e, p_v, x_g0, n_g, K_c = p[I_K0], p[I_K1], p[I_P_E], p[I_P_V], p[I_X_G0], p[I_N_G], p[I_K_C]
+    if P <= p[I_FLOOR]:
+        return k.beta_e(p[I_FLOOR], K0, K1, P_e, p_v, x_g0, n_g, K_c), 0.0
+    return k.beta_e(P, K0, K1, P_e, p_v, x_g0, n_g, K_c), k.beta_e_slope(P, K0, K1, P_e, p_v, x_g0, n_g, K_c)
 
 
 @njit(cache=True)
@@ -181,18 +234,19 @@ def rhs_jac(th, P, args, f, J, want_jac):
     kernels ``chamber_rhs`` and ``chamber_jac`` (sympy's, :mod:`.codegen`)."""
     PA, PB = P[0], P[1]
     p, lr_p, sl_p, lr_g, sl_g, lr_b, sl_b = args
-    z, v = _kinematics(int(p[0]), p[1], p[2], th)
-    A, S, V0, omega, P_s, P_e, kk, p_cr, drag = p[3], p[1], p[4], p[17], p[15], p[16], p[13], p[14], p[18]
-    phi = th % p[5]
-    rise = p[6] * opening(phi, p[7], p[8], p[9], p[5])  # supply-A and exhaust-B
-    ret = p[6] * opening(phi, p[10], p[11], p[12], p[5])  # exhaust-A and supply-B
+    z, v = _kinematics(int(p[I_LAW]), p[I_S], p[I_M], th)
+    A, S, V0, omega, P_s, P_e = p[I_A], p[I_S], p[I_V0], p[I_OMEGA], p[I_P_S], p[I_P_E]
+    kk, p_cr, drag, period, A_max = p[I_K], p[I_P_CR], p[I_DRAG], p[I_PERIOD], p[I_A_MAX]
+    phi = th % period
+    rise = A_max * opening(phi, p[I_R0], p[I_R1], p[I_RR], period)  # supply-A and exhaust-B
+    ret = A_max * opening(phi, p[I_T0], p[I_T1], p[I_TR], period)  # exhaust-A and supply-B
     ka, kr = kk * rise, kk * ret
-    q_ab, dq_ab = gap(p, 26, lr_p, sl_p, PA - PB)
-    q_b, dq_b = gap(p, 42, lr_b, sl_b, PA - PB)  # a second gap across (the rotary module's hub)
+    q_ab, dq_ab = gap(p, I_PISTON_GAP, lr_p, sl_p, PA - PB)
+    q_b, dq_b = gap(p, I_SECOND_GAP, lr_b, sl_b, PA - PB)  # a second gap across (the rotary module's hub)
     q_ab += q_b
     dq_ab += dq_b
-    q_gA, dq_gA = gap(p, 34, lr_g, sl_g, PA - P_e)
-    q_gB, dq_gB = gap(p, 34, lr_g, sl_g, PB - P_e)
+    q_gA, dq_gA = gap(p, I_GLAND, lr_g, sl_g, PA - P_e)
+    q_gB, dq_gB = gap(p, I_GLAND, lr_g, sl_g, PB - P_e)
     q_sA, q_eA = k.orifice(ka, P_s - PA, p_cr), k.orifice(kr, P_e - PA, p_cr)
     q_sB, q_eB = k.orifice(kr, P_s - PB, p_cr), k.orifice(ka, P_e - PB, p_cr)
     b_A, db_A = _beta(p, PA)

@@ -21,13 +21,15 @@ regularising slope: the step stays explicit and stable however small the bit's i
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numpy as np
 from numba import njit
 
 from .mudline import advance, bottom_invariant, drops, finish, line_energy, pipe_loss, schedule, section_bounds
 
-__all__ = ["COLUMNS", "STATS", "lookup", "pipe_loss", "run", "stable_step"]
+__all__ = ["COLUMNS", "LINE_STATE", "STATE", "STATS", "BitRock", "Chain", "Clock", "Motor", "Pumps", "State",
+           "TopDrive", "lookup", "pipe_loss", "run", "stable_step"]
 
 # The columns of the recorded output.
 COLUMNS = ("time", "top_speed", "housing_speed", "bit_speed", "motor_torque", "differential_pressure",
@@ -44,6 +46,112 @@ STATS = ("steps", "bit_acc_sq", "bit_acc_max", "housing_acc_sq", "housing_acc_ma
          "overspeed_time", "negative_dp_time", "limit_time", "rotor_stopped_time", "bit_stuck_time",
          "rating_time", "rating_first", "stalled_time", "stall_first", "touches", "touch_time", "touch_first",
          "overspeed_first", "overspeed_peak", "overpressure_first", "overpressure_peak")
+
+#: Each column's and statistic's position by name (the kernel writes them there, :func:`pmcalc.dynamics.drill_si`
+#: reads them by name): ``COL_`` or ``ST_`` and the name in capitals.
+_column, _stat = COLUMNS.index, STATS.index
+COL_TIME, COL_TOP_SPEED, COL_HOUSING_SPEED = _column("time"), _column("top_speed"), _column("housing_speed")
+COL_BIT_SPEED, COL_MOTOR_TORQUE = _column("bit_speed"), _column("motor_torque")
+COL_DIFFERENTIAL_PRESSURE, COL_BIT_TORQUE = _column("differential_pressure"), _column("bit_torque")
+COL_TOP_TORQUE, COL_BIT_ACCELERATION = _column("top_torque"), _column("bit_acceleration")
+COL_HOUSING_ACCELERATION, COL_MOTOR_FLOW = _column("housing_acceleration"), _column("motor_flow")
+COL_ENERGY, COL_STANDPIPE_PRESSURE = _column("energy"), _column("standpipe_pressure")
+COL_INLET_PRESSURE, COL_RELIEF_FLOW = _column("inlet_pressure"), _column("relief_flow")
+ST_STEPS, ST_BIT_ACC_SQ, ST_BIT_ACC_MAX = _stat("steps"), _stat("bit_acc_sq"), _stat("bit_acc_max")
+ST_HOUSING_ACC_SQ, ST_HOUSING_ACC_MAX = _stat("housing_acc_sq"), _stat("housing_acc_max")
+ST_REVERSE_TIME, ST_OVERSPEED_TIME = _stat("reverse_time"), _stat("overspeed_time")
+ST_NEGATIVE_DP_TIME, ST_LIMIT_TIME = _stat("negative_dp_time"), _stat("limit_time")
+ST_ROTOR_STOPPED_TIME, ST_BIT_STUCK_TIME = _stat("rotor_stopped_time"), _stat("bit_stuck_time")
+ST_RATING_TIME, ST_RATING_FIRST, ST_STALLED_TIME = _stat("rating_time"), _stat("rating_first"), _stat("stalled_time")
+ST_STALL_FIRST, ST_TOUCHES, ST_TOUCH_TIME = _stat("stall_first"), _stat("touches"), _stat("touch_time")
+ST_TOUCH_FIRST, ST_OVERSPEED_FIRST = _stat("touch_first"), _stat("overspeed_first")
+ST_OVERSPEED_PEAK, ST_OVERPRESSURE_FIRST = _stat("overspeed_peak"), _stat("overpressure_first")
+ST_OVERPRESSURE_PEAK = _stat("overpressure_peak")
+#: The motor's and the top drive's state (:attr:`State.motor`): the rotor's angle and speed, the standpipe's pressure,
+#: the speed controller's integral; and the mud line's (:attr:`State.line`, its rows per node): the pressure, the
+#: flow and Trikha's three unsteady states.
+STATE = ("rotor_angle", "rotor_speed", "standpipe_pressure", "integral")
+LINE_STATE = ("p", "q", "y_1", "y_2", "y_3")
+X_ROTOR_ANGLE, X_ROTOR_SPEED = STATE.index("rotor_angle"), STATE.index("rotor_speed")
+X_STANDPIPE_PRESSURE, X_INTEGRAL = STATE.index("standpipe_pressure"), STATE.index("integral")
+LS_P, LS_Q, LS_Y = LINE_STATE.index("p"), LINE_STATE.index("q"), LINE_STATE.index("y_1")  # LS_Y: the first of three
+
+
+class Clock(NamedTuple):
+    """The run's steps (:func:`run`'s first record)."""
+
+    dt: float  # the string's step (s)
+    steps: int  # how many
+    every: int  # a record every this many steps
+    settle: float  # the settled part's start (s): the statistics' up to "bit_stuck_time" from then on
+    line_every: int  # the mud line's step, in the string's steps
+
+
+class Chain(NamedTuple):
+    """The string's element chain (:meth:`pmcalc.drillstring.Drillstring.elements_si`; node 0 the top drive, the last
+    the motor's housing) and its friction on the wall."""
+
+    m: np.ndarray  # each node's inertia (kg m^2)
+    k: np.ndarray  # each element's torsional stiffness (N m/rad)
+    c: np.ndarray  # each node's damping (N m s/rad)
+    wall: np.ndarray  # each node's static friction on the wall (N m; 0: none)
+    kinetic_ratio: float  # the wall's kinetic friction over its static
+    wall_speed: float  # the speed below which the wall's friction is static (rad/s)
+
+
+class TopDrive(NamedTuple):
+    """The top drive: held at its set speed (``stiff``) or by the PI controller on its inertia; the set speed's
+    schedule (:func:`.mudline.schedule`)."""
+
+    stiff: bool
+    kp: float  # the controller's proportional gain (N m s)
+    ki: float  # its integral gain (N m)
+    times: np.ndarray  # s
+    speeds: np.ndarray  # rad/s
+
+
+class Motor(NamedTuple):
+    """The motor as its table (:class:`pmcalc.dynamics.motors.MotorTable`: torque and flow on (phi, omega, dp)) and
+    its relief; ``present`` False for rotary drilling (the bit on the housing's node)."""
+
+    present: bool
+    rotor_inertia: float  # the rotor's with the bit's (kg m^2)
+    phi_count: int  # the uniform angle grid's points over a revolution
+    omega_grid: np.ndarray  # rad/s, rising
+    dp_grid: np.ndarray  # Pa, rising
+    torque: np.ndarray  # N m, (phi, omega, dp)
+    flow: np.ndarray  # m^3/s, (phi, omega, dp)
+    relief_pressure: float  # the rating (Pa): the differential pressure is held there
+
+
+class Pumps(NamedTuple):
+    """The pumps' flow into the standpipe, a schedule."""
+
+    times: np.ndarray  # s
+    flows: np.ndarray  # m^3/s
+
+
+class BitRock(NamedTuple):
+    """The bit on the rock (:class:`pmcalc.dynamics.simulate.Bit`'s torques at the weight on bit's schedule) and the
+    stall's hold time."""
+
+    times: np.ndarray  # the weight on bit's schedule (s)
+    cutting: np.ndarray  # the cutting torque at each time's weight (N m)
+    static: np.ndarray  # the static frictional torque (N m)
+    kinetic: np.ndarray  # the kinetic frictional torque (N m)
+    weakening_speed: float  # the speed over which the friction weakens (rad/s)
+    stick_speed: float  # the speed below which the bit's friction is static (rad/s)
+    stall_hold: float  # the bit at rest this long (s) from the motor's reaching its rating: a stall
+
+
+class State(NamedTuple):
+    """The run's state, moved on in place by :func:`run`: the nodes' angles and speeds, the motor's and the top
+    drive's (:data:`STATE`), the mud line's at its nodes (:data:`LINE_STATE` rows)."""
+
+    theta: np.ndarray
+    omega: np.ndarray
+    motor: np.ndarray
+    line: np.ndarray
 
 
 @njit(cache=True)
@@ -67,22 +175,12 @@ def _index(grid, x):
 @njit(cache=True)
 def _index_near(grid, x, j):
     """:func:`_index`, trying the cell j first (the last step's: the table's point moves by a fraction of a cell in
-    a step, so the search is mostly skipped); the same cell and fraction, the cell being unique on a rising grid."""
-    n = grid.size
-    if x <= grid[0]:
-        return 0, 0.0
-    if x >= grid[n - 1]:
-        return n - 2, 1.0
-    if not grid[j] <= x < grid[j + 1]:
-        lo, hi = 0, n - 1
-        while hi - lo > 1:
-            mid = (lo + hi) // 2
-            if grid[mid] <= x:
-                lo = mid
-            else:
-                hi = mid
-        j = lo
-    return j, (x - grid[j]) / (grid[j + 1] - grid[j])
+    a step, so the search is mostly skipped); the same cell and fraction, the cell being unique on a rising grid (x at
+    or below the grid's first point is in cell 0 at fraction 0 either way, and no cell holds x at or above its last
+    point)."""
+    if grid[j] <= x < grid[j + 1]:
+        return j, (x - grid[j]) / (grid[j + 1] - grid[j])
+    return _index(grid, x)  # another cell, or beyond the grid's ends (clamped there)
 
 
 @njit(cache=True)
@@ -151,29 +249,48 @@ def _dry(other, inertia, speed, dt, static, kinetic, w_c):
 # nogil: a thread pool runs maps in parallel; numpy's error model: no zero-division checks (the divisors are masses,
 # inertias, steps, positive), which kept the speeds' pass from being vectorised
 @njit(cache=True, nogil=True, error_model="numpy")
-def run(dt, steps, every, settle, m, k, c, fs, f_kin, w_c, top_stiff, kp, ki, speed_times, speed_values,
-        has_motor, rotor_inertia, phi_count, omega_grid, dp_grid, torque_table, flow_table, pump_times,
-        pump_values, dp_limit, line_every, sec, bp, bm, dx, table, inv_h, per_length, cu, decay, gain, compress,
-        inertance, c_s, wob_times, cut_torque, static_friction, kinetic_friction, omega_v, bit_w_c, stall_hold, theta,
-        omega, state, line):
-    """``steps`` steps of ``dt`` from the node angles ``theta`` and speeds ``omega`` (node 0 the top drive),
-    ``state`` = [rotor angle, rotor speed, standpipe pressure, controller integral] and the mud line's ``line`` =
-    [p, Q, y_1, y_2, y_3] at its nodes (:mod:`.mudline`; its arrays from :meth:`.mudline.MudLine.arrays`), which
-    advances every ``line_every`` steps; records every ``every`` steps (COLUMNS) and accumulates STATS (the settled
-    part's from the time ``settle``); ``dp_limit`` is the relief pressure (Pa): the motor's differential pressure is
-    held there, the relief at the motor passing the line's excess flow to the annulus; the bit at rest for
-    ``stall_hold`` seconds from the motor's reaching its rating is a stall, a shorter rest there a touch (one the
-    run's end cuts short too). Arrays are modified in place (the final state)."""
+def run(clock, chain, top, motor, pumps, mud, bit, state):
+    """``clock.steps`` steps of ``clock.dt`` (:class:`Clock`) of the string ``chain`` (:class:`Chain`) under the top
+    drive ``top`` (:class:`TopDrive`), its motor (:class:`Motor`) fed by the ``pumps`` (:class:`Pumps`) down the mud
+    line (:class:`.mudline.LineArrays`, ``mud``), the bit on the rock (:class:`BitRock`), from ``state``
+    (:class:`State`: the node angles and speeds, node 0 the top drive; [rotor angle, rotor speed, standpipe
+    pressure, controller integral]; the line's [p, Q, y_1, y_2, y_3] at its nodes, :mod:`.mudline`), the line
+    advancing every ``clock.line_every`` steps; records every ``clock.every`` steps (COLUMNS) and accumulates STATS
+    (the settled part's from the time ``clock.settle``); the motor's differential pressure is held at its relief
+    pressure, the relief at the motor passing the line's excess flow to the annulus; the bit at rest for
+    ``bit.stall_hold`` seconds from the motor's reaching its rating is a stall, a shorter rest there a touch (one
+    the run's end cuts short too). The state's arrays are modified in place (the final state)."""
+    # the records' fields as the loop's locals, read once: the loop the same as on separate arguments
+    dt, steps, every, settle, line_every = clock.dt, clock.steps, clock.every, clock.settle, clock.line_every
+    m, k, c, fs, f_kin, w_c = chain.m, chain.k, chain.c, chain.wall, chain.kinetic_ratio, chain.wall_speed
+    top_stiff, kp, ki, speed_times, speed_values = top.stiff, top.kp, top.ki, top.times, top.speeds
+    has_motor, rotor_inertia, phi_count = motor.present, motor.rotor_inertia, motor.phi_count
+    omega_grid, dp_grid, torque_table, flow_table = motor.omega_grid, motor.dp_grid, motor.torque, motor.flow
+    dp_limit, pump_times, pump_values = motor.relief_pressure, pumps.times, pumps.flows
+    sec, bp, bm, dx, table, inv_h = mud.sec, mud.bp, mud.bm, mud.dx, mud.table, mud.inv_h
+    per_length, cu, decay, gain = mud.per_length, mud.cu, mud.decay, mud.gain
+    compress, inertance, c_s = mud.compress, mud.inertance, mud.c_s
+    wob_times, cut_torque, static_friction, kinetic_friction = bit.times, bit.cutting, bit.static, bit.kinetic
+    omega_v, bit_w_c, stall_hold = bit.weakening_speed, bit.stick_speed, bit.stall_hold
+    # the arrays moved on in place, each bound on its own (the grouped bindings above are only read): numba's
+    # dead-code pass, run here for the comprehension below, does not follow an array through the tuple of an
+    # unpacking of four or more names to the argument it came from, and drops a last write to it as dead (numba
+    # 0.68; the aliasing numba/numba PR #7167 proposes; tests/test_named_records.py holds the final state to the
+    # Python function's)
+    theta = state.theta
+    omega = state.omega
+    motor_state = state.motor
+    line = state.line
     n = m.size
     nout = steps // every + 1
     out = np.zeros((nout, len(COLUMNS)))
     stats = np.zeros(len(STATS))
     force = np.zeros(n)
-    phi_r, w_r, integral = state[0], state[1], state[3]
+    phi_r, w_r, integral = motor_state[X_ROTOR_ANGLE], motor_state[X_ROTOR_SPEED], motor_state[X_INTEGRAL]
     N = line.shape[1] - 1
-    p_l = line[0].copy()
-    q_l = line[1].copy()
-    y_l = line[2:5].copy()
+    p_l = line[LS_P].copy()
+    q_l = line[LS_Q].copy()
+    y_l = line[LS_Y:LS_Y + 3].copy()
     p_n = p_l.copy()
     q_n = q_l.copy()
     fd = np.zeros(N + 1)
@@ -306,11 +423,11 @@ def run(dt, steps, every, settle, m, k, c, fs, f_kin, w_c, top_stiff, kp, ki, sp
                 w_r = 0.0
             if at_rating:
                 if t >= settle:
-                    stats[8] += dt
-                stats[11] += dt
+                    stats[ST_LIMIT_TIME] += dt
+                stats[ST_RATING_TIME] += dt
                 if not rating_seen:
                     rating_seen = True
-                    stats[12] = t
+                    stats[ST_RATING_FIRST] = t
             # the stall: the bit at rest and the motor at its rating during that rest, for the hold time from the
             # first time there (the leakage, varying with the housing's angle, lets the pressure dip below it
             # between); the bit starting sooner makes it a touch
@@ -320,32 +437,32 @@ def run(dt, steps, every, settle, m, k, c, fs, f_kin, w_c, top_stiff, kp, ki, sp
                 if hold_start >= 0:
                     hold_time = t - hold_start + dt
                     if hold_stalled:
-                        stats[13] += dt
+                        stats[ST_STALLED_TIME] += dt
                     elif hold_time >= stall_hold - 0.5 * dt:
                         hold_stalled = True
-                        stats[13] += hold_time
+                        stats[ST_STALLED_TIME] += hold_time
                         if not stall_seen:
                             stall_seen = True
-                            stats[14] = hold_start
+                            stats[ST_STALL_FIRST] = hold_start
             elif hold_start >= 0:  # the bit turns again: a touch unless it was a stall
                 if not hold_stalled:
-                    stats[15] += 1
-                    stats[16] += hold_time
+                    stats[ST_TOUCHES] += 1
+                    stats[ST_TOUCH_TIME] += hold_time
                     if not touch_seen:
                         touch_seen = True
-                        stats[17] = hold_start
+                        stats[ST_TOUCH_FIRST] = hold_start
                 hold_start = -1.0
             # the table's range (over the whole run): above its top speed or pressure it is held at its edge
             if rel > omega_grid[omega_grid.size - 1]:
                 if not over_speed_seen:
                     over_speed_seen = True
-                    stats[18] = t
-                stats[19] = max(stats[19], rel)
+                    stats[ST_OVERSPEED_FIRST] = t
+                stats[ST_OVERSPEED_PEAK] = max(stats[ST_OVERSPEED_PEAK], rel)
             if dp > dp_grid[dp_grid.size - 1]:
                 if not over_dp_seen:
                     over_dp_seen = True
-                    stats[20] = t
-                stats[21] = max(stats[21], dp)
+                    stats[ST_OVERPRESSURE_FIRST] = t
+                stats[ST_OVERPRESSURE_PEAK] = max(stats[ST_OVERPRESSURE_PEAK], dp)
         elif stuck:
             omega[n - 1] = 0.0
         for i in range(n):
@@ -353,22 +470,22 @@ def run(dt, steps, every, settle, m, k, c, fs, f_kin, w_c, top_stiff, kp, ki, sp
         phi_r += dt * w_r
         # -- records ----------------------------------------------------------------------------------------
         if t >= settle:
-            stats[0] += 1
-            stats[1] += acc_bit * acc_bit
-            stats[2] = max(stats[2], abs(acc_bit))
-            stats[3] += acc_h * acc_h
-            stats[4] = max(stats[4], abs(acc_h))
+            stats[ST_STEPS] += 1
+            stats[ST_BIT_ACC_SQ] += acc_bit * acc_bit
+            stats[ST_BIT_ACC_MAX] = max(stats[ST_BIT_ACC_MAX], abs(acc_bit))
+            stats[ST_HOUSING_ACC_SQ] += acc_h * acc_h
+            stats[ST_HOUSING_ACC_MAX] = max(stats[ST_HOUSING_ACC_MAX], abs(acc_h))
             if has_motor:
                 if rel < 0:
-                    stats[5] += dt
+                    stats[ST_REVERSE_TIME] += dt
                 if rel > omega_grid[omega_grid.size - 1]:
-                    stats[6] += dt
+                    stats[ST_OVERSPEED_TIME] += dt
                 if dp < 0:
-                    stats[7] += dt
+                    stats[ST_NEGATIVE_DP_TIME] += dt
                 if abs(w_r - omega[n - 1]) < 1e-3 * (1.0 + abs(omega[n - 1])):
-                    stats[9] += dt
+                    stats[ST_ROTOR_STOPPED_TIME] += dt
             if stuck:
-                stats[10] += dt
+                stats[ST_BIT_STUCK_TIME] += dt
         if step % every == 0:
             energy = 0.0
             for i in range(n):
@@ -377,42 +494,43 @@ def run(dt, steps, every, settle, m, k, c, fs, f_kin, w_c, top_stiff, kp, ki, sp
                 energy += 0.5 * k[e] * (theta[e] - theta[e + 1]) ** 2
             if has_motor:
                 energy += 0.5 * rotor_inertia * w_r**2 + line_energy(p_l, q_l, sec, dx, compress, inertance, c_s)
-            out[row, 0] = t
-            out[row, 1] = omega[0]
-            out[row, 2] = omega[n - 1]
-            out[row, 3] = w_r if has_motor else omega[n - 1]
-            out[row, 4] = motor_torque
-            out[row, 5] = dp
-            out[row, 6] = bit_torque
-            out[row, 7] = top_torque
-            out[row, 8] = acc_bit
-            out[row, 9] = acc_h
-            out[row, 10] = q_m
-            out[row, 11] = energy
-            out[row, 12] = p_l[0]
-            out[row, 13] = dp if has_motor else 0.0
-            out[row, 14] = q_b - q_m
+            out[row, COL_TIME] = t
+            out[row, COL_TOP_SPEED] = omega[0]
+            out[row, COL_HOUSING_SPEED] = omega[n - 1]
+            out[row, COL_BIT_SPEED] = w_r if has_motor else omega[n - 1]
+            out[row, COL_MOTOR_TORQUE] = motor_torque
+            out[row, COL_DIFFERENTIAL_PRESSURE] = dp
+            out[row, COL_BIT_TORQUE] = bit_torque
+            out[row, COL_TOP_TORQUE] = top_torque
+            out[row, COL_BIT_ACCELERATION] = acc_bit
+            out[row, COL_HOUSING_ACCELERATION] = acc_h
+            out[row, COL_MOTOR_FLOW] = q_m
+            out[row, COL_ENERGY] = energy
+            out[row, COL_STANDPIPE_PRESSURE] = p_l[0]
+            out[row, COL_INLET_PRESSURE] = dp if has_motor else 0.0
+            out[row, COL_RELIEF_FLOW] = q_b - q_m
             row += 1
-    state[0], state[1], state[2], state[3] = phi_r, w_r, p_l[0], integral
-    line[0] = p_l
-    line[1] = q_l
-    line[2:5] = y_l
+    motor_state[X_ROTOR_ANGLE], motor_state[X_ROTOR_SPEED] = phi_r, w_r
+    motor_state[X_STANDPIPE_PRESSURE], motor_state[X_INTEGRAL] = p_l[0], integral
+    line[LS_P] = p_l
+    line[LS_Q] = q_l
+    line[LS_Y:LS_Y + 3] = y_l
     if hold_start >= 0 and not hold_stalled:  # a hold the run's end cuts short of the hold time: a touch
-        stats[15] += 1
-        stats[16] += hold_time
+        stats[ST_TOUCHES] += 1
+        stats[ST_TOUCH_TIME] += hold_time
         if not touch_seen:
             touch_seen = True
-            stats[17] = hold_start
+            stats[ST_TOUCH_FIRST] = hold_start
     if not rating_seen:
-        stats[12] = -1.0
+        stats[ST_RATING_FIRST] = -1.0
     if not stall_seen:
-        stats[14] = -1.0
+        stats[ST_STALL_FIRST] = -1.0
     if not touch_seen:
-        stats[17] = -1.0
+        stats[ST_TOUCH_FIRST] = -1.0
     if not over_speed_seen:
-        stats[18] = -1.0
+        stats[ST_OVERSPEED_FIRST] = -1.0
     if not over_dp_seen:
-        stats[20] = -1.0
+        stats[ST_OVERPRESSURE_FIRST] = -1.0
     return out[:row], stats
 
 

@@ -71,12 +71,14 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 from numba import njit
 from scipy.optimize import brentq
 
-__all__ = ["TRIKHA_M", "TRIKHA_N", "MudLine", "line_step", "pipe_loss", "run_line", "wall_factor", "wave_speed"]
+__all__ = ["FRICTION_LAWS", "LINE_COLUMNS", "TRIKHA_M", "TRIKHA_N", "LineArrays", "MudLine", "line_step", "pipe_loss",
+           "run_line", "wall_factor", "wave_speed"]
 
 #: Trikha's (1975) approximation of Zielke's weighting function, W(tau) = sum m_k exp(-n_k tau).
 TRIKHA_M = np.array([40.0, 8.1, 1.0])
@@ -92,6 +94,35 @@ LINE_STEP = 1e-3
 #: within 3e-6 of the laws at 50 gpm, 3e-4 at 5 gpm); beyond it the laws are evaluated directly.
 TABLE_FLOW = 0.05
 TABLE_POINTS = 4097
+#: The smooth-pipe laws of :func:`pipe_loss`, the rows of :attr:`LineArrays.per_length` (each :class:`MudLine`'s
+#: field of that name per metre), read by :func:`gradient` at these rows.
+FRICTION_LAWS = ("laminar", "blasius", "mcadams")
+LAW_LAMINAR, LAW_BLASIUS, LAW_MCADAMS = (FRICTION_LAWS.index(name) for name in ("laminar", "blasius", "mcadams"))
+#: The columns of :func:`run_line`'s record: the time, the standpipe's pressure, the bottom's pressure and flow, the
+#: volumes pumped and through the bottom, the volume stored by compression in the standpipe and the bore.
+LINE_COLUMNS = ("time", "standpipe_pressure", "bottom_pressure", "bottom_flow", "pumped", "through", "stored")
+LC_TIME, LC_STANDPIPE_PRESSURE, LC_BOTTOM_PRESSURE, LC_BOTTOM_FLOW = (
+    LINE_COLUMNS.index(name) for name in ("time", "standpipe_pressure", "bottom_pressure", "bottom_flow"))
+LC_PUMPED, LC_THROUGH, LC_STORED = (LINE_COLUMNS.index(name) for name in ("pumped", "through", "stored"))
+
+
+class LineArrays(NamedTuple):
+    """The compiled step's arrays of a line (:meth:`MudLine.arrays`), by name; numba takes the record as one
+    argument (:func:`pmcalc.dynamics.kernel.run`) and reads its fields as the arrays themselves."""
+
+    sec: np.ndarray  # per node (from the top, 0..N): the section of its downstream segment (the last for node N)
+    bp: np.ndarray  # per node: the impedance of the segment above (Pa s/m^3)
+    bm: np.ndarray  # per node: the impedance of the segment below
+    dx: np.ndarray  # per section: its segment's length (m)
+    table: np.ndarray  # per section: its steady friction gradient (Pa/m) at |Q| = j / inv_h
+    inv_h: float  # the table's points per m^3/s
+    per_length: np.ndarray  # the coefficients of FRICTION_LAWS' rows per metre, per section (beyond the table)
+    cu: np.ndarray  # per section: the unsteady gradient's coefficient 16 mu / (D^2 A) (Pa/m per m^3/s)
+    decay: np.ndarray  # per section and Trikha's term: e_k over a line step
+    gain: np.ndarray  # per section and Trikha's term: g_k over a line step
+    compress: np.ndarray  # per section: A / K_eff (the energy, the stored volume)
+    inertance: np.ndarray  # per section: rho / A (the energy)
+    c_s: float  # the standpipe's compliance (m^3/Pa)
 
 
 @njit(cache=True)
@@ -245,13 +276,12 @@ class MudLine:
         roots = [brentq(residual, grid[i], grid[i + 1], xtol=1e-12) for i in np.flatnonzero(r[:-1] * r[1:] < 0)]
         return np.array(roots[:count])
 
-    def arrays(self):
-        """The compiled step's arrays: per node (from the top, 0..N) the section of its downstream segment (the last
-        for the bottom node), the impedance of the segment above (bp) and below (bm); per section its segment's
-        length, its steady friction gradient's table (Pa/m at |Q| = j TABLE_FLOW / (TABLE_POINTS - 1)), the
-        unsteady gradient's coefficient 16 mu / (D^2 A) (Pa/m per m^3/s), and Trikha's terms' decay e_k and gain
-        g_k over a line step; and the area over the effective modulus and the segment's mass term rho / A (the
-        energy)."""
+    def arrays(self) -> LineArrays:
+        """The compiled step's arrays (:class:`LineArrays`): per node (from the top, 0..N) the section of its downstream
+        segment (the last for the bottom node), the impedance of the segment above (bp) and below (bm); per section its
+        segment's length, its steady friction gradient's table (Pa/m at |Q| = j TABLE_FLOW / (TABLE_POINTS - 1)), the
+        unsteady gradient's coefficient 16 mu / (D^2 A) (Pa/m per m^3/s), and Trikha's terms' decay e_k and gain g_k
+        over a line step; and the area over the effective modulus and the segment's mass term rho / A (the energy)."""
         n_sec = self.lengths.size
         N = self.nodes - 1
         sec = np.zeros(N + 1, np.int64)
@@ -274,9 +304,11 @@ class MudLine:
         x = np.outer(dtau, TRIKHA_N)
         decay = np.exp(-x)
         gain = TRIKHA_M * (1 - decay) / x  # exact for a flow changing linearly over the step
-        per_length = np.stack([self.laminar, self.blasius, self.mcadams]) / self.lengths
-        return (sec, bp, bm, dx, table, (TABLE_POINTS - 1) / TABLE_FLOW, per_length, cu, decay, gain,
-                self.areas / self.effective_moduli, self.density / self.areas, self.standpipe_compliance)
+        per_length = np.stack([getattr(self, name) for name in FRICTION_LAWS]) / self.lengths
+        return LineArrays(sec=sec, bp=bp, bm=bm, dx=dx, table=table, inv_h=(TABLE_POINTS - 1) / TABLE_FLOW,
+                          per_length=per_length, cu=cu, decay=decay, gain=gain,
+                          compress=self.areas / self.effective_moduli, inertance=self.density / self.areas,
+                          c_s=self.standpipe_compliance)
 
 
 @njit(cache=True, error_model="numpy")  # no zero-division checks in the loops
@@ -288,7 +320,8 @@ def gradient(q, s, table, inv_h, per_length):
     if j < table.shape[1] - 1:
         g = table[s, j] + (u - j) * (table[s, j + 1] - table[s, j])
     else:
-        g = max(per_length[0, s] * a, per_length[1, s] * a**1.75, per_length[2, s] * a**1.8)
+        g = max(per_length[LAW_LAMINAR, s] * a, per_length[LAW_BLASIUS, s] * a**1.75,
+                per_length[LAW_MCADAMS, s] * a**1.8)
     return g if q >= 0 else -g
 
 
@@ -505,7 +538,7 @@ def schedule(times, values, t):
 def _run_line(steps, dt, pump_times, pump_values, bottom_flow, bottom_times, bottom_values, sec, bp, bm, dx, table,
               inv_h, per_length, cu, decay, gain, compress, c_s, p, q, y):
     N = p.size - 1
-    out = np.zeros((steps + 1, 7))
+    out = np.zeros((steps + 1, len(LINE_COLUMNS)))
     p_new = p.copy()
     q_new = q.copy()
     fd = np.zeros(N + 1)
@@ -518,13 +551,13 @@ def _run_line(steps, dt, pump_times, pump_values, bottom_flow, bottom_times, bot
     through = 0.0
     for n in range(steps + 1):
         t = n * dt
-        out[n, 0] = t
-        out[n, 1] = p[0]
-        out[n, 2] = p[N]
-        out[n, 3] = q[N]
-        out[n, 4] = pumped
-        out[n, 5] = through
-        out[n, 6] = line_storage(p, sec, dx, compress) + c_s * p[0]
+        out[n, LC_TIME] = t
+        out[n, LC_STANDPIPE_PRESSURE] = p[0]
+        out[n, LC_BOTTOM_PRESSURE] = p[N]
+        out[n, LC_BOTTOM_FLOW] = q[N]
+        out[n, LC_PUMPED] = pumped
+        out[n, LC_THROUGH] = through
+        out[n, LC_STORED] = line_storage(p, sec, dx, compress) + c_s * p[0]
         if n == steps:
             break
         qp0 = schedule(pump_times, pump_values, t)
@@ -550,29 +583,29 @@ def _run_line(steps, dt, pump_times, pump_values, bottom_flow, bottom_times, bot
 def run_line(line: MudLine, duration: float, pump, bottom, *, bottom_is_flow: bool = True, start=None):
     """The line alone for ``duration`` seconds: the pumps' flow ``pump`` = (times, m^3/s) into the standpipe, at the
     bottom a flow (``bottom_is_flow``) or a pressure schedule ``bottom`` = (times, values); from ``start`` = (p, q)
-    node arrays (default at rest). Returns the record (time, standpipe pressure, bottom pressure, bottom flow,
-    volume pumped, volume through the bottom, volume stored by compression in the standpipe and the bore) at every
-    line step and the final (p, q, y)."""
-    sec, bp, bm, dx, table, inv_h, per_length, cu, decay, gain, compress, _, c_s = line.arrays()
+    node arrays (default at rest). Returns the record (:data:`LINE_COLUMNS`: time, standpipe pressure, bottom
+    pressure, bottom flow, volume pumped, volume through the bottom, volume stored by compression in the standpipe
+    and the bore) at every line step and the final (p, q, y)."""
+    a = line.arrays()
     N = line.nodes - 1
     p = np.zeros(N + 1) if start is None else np.array(start[0], float)
     q = np.zeros(N + 1) if start is None else np.array(start[1], float)
     y = np.zeros((3, N + 1))
     steps = int(round(duration / line.dt))
     out, p, q = _run_line(steps, line.dt, np.asarray(pump[0], float), np.asarray(pump[1], float), bottom_is_flow,
-                          np.asarray(bottom[0], float), np.asarray(bottom[1], float), sec, bp, bm, dx, table, inv_h,
-                          per_length, cu, decay, gain, compress, c_s, p, q, y)
+                          np.asarray(bottom[0], float), np.asarray(bottom[1], float), a.sec, a.bp, a.bm, a.dx,
+                          a.table, a.inv_h, a.per_length, a.cu, a.decay, a.gain, a.compress, a.c_s, p, q, y)
     return out, (p, q, y)
 
 
 def steady_profile(line: MudLine, flow: float, bottom_pressure: float):
     """The discrete steady state of a flow down the line to a bottom pressure: (p, q) node arrays, each node's
     pressure the one below plus the segment's friction drop (the scheme's own steady state)."""
-    sec, _, _, dx, table, inv_h, per_length, _, _, _, _, _, _ = line.arrays()
+    a = line.arrays()
     N = line.nodes - 1
     q = np.full(N + 1, float(flow))
     p = np.zeros(N + 1)
     p[N] = bottom_pressure
     for i in range(N - 1, -1, -1):
-        p[i] = p[i + 1] + dx[sec[i]] * gradient(flow, sec[i], table, inv_h, per_length)
+        p[i] = p[i + 1] + a.dx[a.sec[i]] * gradient(flow, a.sec[i], a.table, a.inv_h, a.per_length)
     return p, q

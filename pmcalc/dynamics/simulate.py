@@ -38,6 +38,7 @@ import math
 import warnings
 from dataclasses import dataclass, field, replace
 from functools import cache
+from typing import NamedTuple
 
 import numpy as np
 import pint
@@ -54,7 +55,8 @@ from ..rating import Rating
 from . import kernel, mudline
 from .motors import MOTORS, MotorTable, motor
 
-__all__ = ["Bit", "Simulation", "TableRangeWarning", "Wall", "bit", "drill", "drill_si", "mud_line", "rock_strength"]
+__all__ = ["Bit", "BitTorques", "Simulation", "TableRangeWarning", "Wall", "bit", "drill", "drill_si", "mud_line",
+           "rock_strength"]
 
 
 class TableRangeWarning(RuntimeWarning):
@@ -73,6 +75,15 @@ def _bit_forms():
     cutting = sp.simplify(torque - friction)
     return (sp.lambdify(args, cutting, "math"), sp.lambdify(args, friction, "math"),
             sp.lambdify(args, bit_rock.depth_of_cut().rhs, "math"))
+
+
+class BitTorques(NamedTuple):
+    """The bit's law at a weight on bit (:meth:`Bit.constants_si`)."""
+
+    cutting: float  # the cutting torque (N m)
+    static: float  # the static frictional torque (N m)
+    kinetic: float  # the kinetic frictional torque (N m)
+    depth: float  # the depth of cut (m/rev)
 
 
 @dataclass(frozen=True)
@@ -96,19 +107,19 @@ class Bit:
         """W_f = sigma l d_b / 2 with sigma the rock's strength (N): the wear flats' saturated contact force."""
         return self.rock_strength * self.wear_flat_length * self.diameter / 2
 
-    def constants_si(self, weight: float):
+    def constants_si(self, weight: float) -> BitTorques:
         """(cutting torque, static and kinetic frictional torque (N m), depth of cut (m/rev)) at a weight on bit
-        (N): below the contact force the wear flats take all of it and the bit does not cut."""
+        (N), a :class:`BitTorques`: below the contact force the wear flats take all of it and the bit does not cut."""
         cut, fric, depth = _bit_forms()
         W_f = min(weight, self.contact_force)
         args = (weight, W_f, self.diameter, self.rock_strength, self.cutting_ratio, self.bit_constant)
-        return (cut(*args, 0.0), fric(*args, self.static_friction), fric(*args, self.kinetic_friction),
-                depth(*args, 0.0))
+        return BitTorques(cutting=cut(*args, 0.0), static=fric(*args, self.static_friction),
+                          kinetic=fric(*args, self.kinetic_friction), depth=depth(*args, 0.0))
 
     def torque_si(self, speed: float, weight: float) -> float:
         """The bit's kinetic torque at a bit speed (rad/s) and weight (N): cutting plus the weakened friction."""
-        cut, fs, fk, _ = self.constants_si(weight)
-        return cut + fk + (fs - fk) * math.exp(-abs(speed) / self.weakening_speed)
+        b = self.constants_si(weight)
+        return b.cutting + b.kinetic + (b.static - b.kinetic) * math.exp(-abs(speed) / self.weakening_speed)
 
 
 def rock_strength(rock: str) -> float:
@@ -370,9 +381,9 @@ def drill_si(table: MotorTable | None, string: Drillstring, bit_: Bit, flow_rate
              damping_rate: float | None = None, top_drive: str = "stiff", wall: Wall | None = None,
              ramp: float = 2.0, record_every: float = 2e-3, start=None, line_step: float | None = None,
              unsteady_friction: bool = True):
-    """The SI core of :func:`drill`: ``weights`` = (times, N) and ``surface_speed`` = (times, rad/s) schedules;
-    returns (record array with kernel.COLUMNS, stats dict, step, final state). The surface speed and the pumps'
-    flow rise linearly from rest over ``ramp`` seconds (a driller brings them up before going on bottom);
+    """The SI core of :func:`drill`: ``weights`` = (times, N) and ``surface_speed`` = (times, rad/s) schedules; returns
+    (record array with kernel.COLUMNS, stats dict, step, final state: a :class:`.kernel.State`). The surface speed and
+    the pumps' flow rise linearly from rest over ``ramp`` seconds (a driller brings them up before going on bottom);
     ``start`` = a final state (node angles, node speeds, [rotor angle, rotor speed, standpipe pressure, controller
     integral], and the mud line's [p, Q, y_1..3] at its nodes; without the last the line starts at rest at the
     standpipe's pressure) continues a run (with ``ramp`` 0, at the schedules' values from its first instant). The mud
@@ -424,33 +435,36 @@ def drill_si(table: MotorTable | None, string: Drillstring, bit_: Bit, flow_rate
     pump_t = np.array([0.0, ramp]) if ramp > 0 else np.array([0.0])
     pump_v = np.array([0.0, flow_rate]) if ramp > 0 else np.array([flow_rate])
     wt, wv = weights
-    consts = np.array([bit_.constants_si(w)[:3] for w in wv])
-    theta = np.zeros(m.size)
-    omega = np.zeros(m.size)
-    state = np.zeros(4)
+    torques = [bit_.constants_si(w) for w in wv]
+    state = kernel.State(theta=np.zeros(m.size), omega=np.zeros(m.size), motor=np.zeros(len(kernel.STATE)),
+                         line=np.zeros((len(kernel.LINE_STATE), line.nodes)))
     if start is not None:
-        theta[:], omega[:], state[:] = start[:3]
+        state.theta[:], state.omega[:], state.motor[:] = start[:3]
+    if start is not None and len(start) > 3:
+        state.line[:] = start[3]
+    elif start is not None:  # a run continued without its line's state: the line at rest at that pressure
+        state.line[kernel.LS_P] = state.motor[kernel.X_STANDPIPE_PRESSURE]
     if table is None:
         tab = np.zeros((2, 2, 2))
-        grids = (2, np.array([0.0, 1.0]), np.array([0.0, 1.0]), tab, tab)
-        limit = math.inf
+        motor_ = kernel.Motor(present=False, rotor_inertia=max(rotor, 1e-12), phi_count=2,
+                              omega_grid=np.array([0.0, 1.0]), dp_grid=np.array([0.0, 1.0]), torque=tab, flow=tab,
+                              relief_pressure=math.inf)
     else:
-        grids = (table.phi.size, table.omega, table.dp, table.torque, table.flow)
-        limit = table.relief_pressure
-    arrays = line.arrays()
-    sec, bp, bm, dx, tab_f, inv_h, per_length, cu, decay, gain, compress, inertance, c_s = arrays
-    state_line = np.zeros((5, line.nodes))
-    if start is not None and len(start) > 3:
-        state_line[:] = start[3]
-    elif start is not None:
-        state_line[0] = state[2]  # a run continued without its line's state: the line at rest at that pressure
-    out, stats = kernel.run(dt, steps, every, settle, m, k, c, fs, f_kin, w_c, top_stiff, kp, ki, st, sv,
-                            table is not None, max(rotor, 1e-12), *grids, pump_t, pump_v, limit, line_every,
-                            sec, bp, bm, dx, tab_f, inv_h, per_length, cu, decay, gain, compress, inertance, c_s,
-                            wt, consts[:, 0].copy(), consts[:, 1].copy(), consts[:, 2].copy(),
-                            bit_.weakening_speed, bit_.stick_speed, float(stall_hold().to("s").m), theta, omega,
-                            state, state_line)
-    return out, dict(zip(kernel.STATS, stats, strict=True)), dt, (theta, omega, state, state_line)
+        motor_ = kernel.Motor(present=True, rotor_inertia=max(rotor, 1e-12), phi_count=table.phi.size,
+                              omega_grid=table.omega, dp_grid=table.dp, torque=table.torque, flow=table.flow,
+                              relief_pressure=table.relief_pressure)
+    out, stats = kernel.run(
+        kernel.Clock(dt=dt, steps=steps, every=every, settle=settle, line_every=line_every),
+        kernel.Chain(m=m, k=k, c=c, wall=fs, kinetic_ratio=f_kin, wall_speed=w_c),
+        kernel.TopDrive(stiff=top_stiff, kp=kp, ki=ki, times=st, speeds=sv),
+        motor_, kernel.Pumps(times=pump_t, flows=pump_v), line.arrays(),
+        kernel.BitRock(times=wt, cutting=np.array([b.cutting for b in torques], float),
+                       static=np.array([b.static for b in torques], float),
+                       kinetic=np.array([b.kinetic for b in torques], float),
+                       weakening_speed=bit_.weakening_speed, stick_speed=bit_.stick_speed,
+                       stall_hold=float(stall_hold().to("s").m)),
+        state)
+    return out, dict(zip(kernel.STATS, stats, strict=True)), dt, state
 
 
 def wall_friction_si(wall: Wall, h) -> np.ndarray:
@@ -585,7 +599,7 @@ def drill(motor_=None, string: Drillstring | None = None, *, rock: str = "Sierra
         top_torque=torque(col["top_torque"]), bit_acceleration=Q_(col["bit_acceleration"], "rad/s**2"),
         housing_acceleration=Q_(col["housing_acceleration"], "rad/s**2"),
         motor_flow=Q_(col["motor_flow"], "m**3/s").to("gpm"), energy=Q_(col["energy"], "J"), settle=Q_(S, "s"),
-        depth_of_cut=Q_(b.constants_si(weights[1][-1])[3], "m/rev").to("in/rev"), stats=stats, step=Q_(dt_used, "s"),
+        depth_of_cut=Q_(b.constants_si(weights[1][-1]).depth, "m/rev").to("in/rev"), stats=stats, step=Q_(dt_used, "s"),
         standpipe_pressure=Q_(col["standpipe_pressure"], "Pa").to("psi"),
         inlet_pressure=Q_(col["inlet_pressure"], "Pa").to("psi"),
         relief_flow=Q_(col["relief_flow"], "m**3/s").to("gpm"),
