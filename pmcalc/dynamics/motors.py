@@ -37,6 +37,12 @@ seal lines' breakdown at the maker's stall, twice the rating, is not in the mode
 simulation finds, the motor's torque at its relief falling short of the bit's. Above its elastomer's limit the PDM
 is not rated and has no table. The ideal motor, a reference without a strength, has no rating and no relief.
 
+**Precomputed.** The piston motors' tables at the design's temperature (117 control-volume solves and a rating
+each) are stored in ``data/motor_tables.json`` by ``tools/drilling_maps.py``, exact (float64), stamped with
+:func:`tables_hash` (the data's numbers, the source of every layer below the dynamics and of this module, the
+libraries' versions): :func:`motor` reads them while the stamp is current and computes them otherwise
+(:func:`compute_table`), and a test compares the stored tables with computed ones number for number.
+
 The SI core is :class:`MotorTable`; :func:`motor` builds the report's motors by name.
 """
 
@@ -57,8 +63,9 @@ from ..core.quantities import arg
 from ..core.units import Q_, sigfig
 from ..rating import Rating, rating
 
-__all__ = ["MOTORS", "PISTON_MOTORS", "MotorTable", "chamber_table", "design", "ideal_table", "moineau_order", "motor",
-           "pdm_ripple", "pdm_table", "report_design_name", "table_name"]
+__all__ = ["MOTORS", "PISTON_MOTORS", "STORED_MOTORS", "MotorTable", "StaleTablesError", "chamber_table",
+           "compute_table", "design", "ideal_table", "load_tables", "moineau_order", "motor", "pdm_ripple", "pdm_table",
+           "report_design_name", "save_tables", "table_name", "tables_hash"]
 
 PSI = 6894.757293168361
 RPM = 2 * math.pi / 60
@@ -121,6 +128,11 @@ class MotorTable:
                                                         float(self.rating.pressure.to("Pa").m), rel_tol=1e-12):
             raise ValueError(f"motor {self.name!r}: relief pressure {sigfig(self.relief_pressure / PSI)} psi is not "
                              f"its rating {sigfig(self.rating.pressure.to('psi').m)} psi")
+        # one memory layout for every table: numba compiles the simulation's step once per layout of its arrays
+        # (on a fresh clone some 6 s more for a second one), and a chamber table comes out of its transposes
+        # Fortran-ordered
+        for key in ("torque", "flow"):
+            object.__setattr__(self, key, np.ascontiguousarray(getattr(self, key), dtype=float))
 
     @property
     def max_speed(self) -> float:
@@ -332,6 +344,8 @@ CHAMBER_PRESSURES_PSI = (25, 100, 200, 300, 400, 500, 600, 800, 1000)
 def motor(name: str, executor=None, temperature=None) -> MotorTable:
     """One of :data:`MOTORS`, built from the report's data at ``temperature`` (default: the control-volume
     design's, 20 C; cached: a piston motor's table takes some seconds). Its relief pressure is its rating there.
+    A piston motor's table at the stored temperature is read from ``data/motor_tables.json`` while that file is
+    current (:func:`load_tables`), else computed (:func:`compute_table`): the same table either way.
 
     >>> from pmcalc.dynamics import motors
     >>> m = motors.motor("PDM 288-56-3")
@@ -347,7 +361,19 @@ def motor(name: str, executor=None, temperature=None) -> MotorTable:
 
 @cache
 def _motor(name: str, executor, temperature: float) -> MotorTable:
-    T = Q_(temperature, "degC")
+    stored = _stored_tables()
+    if stored is not None and temperature == stored[0] and name in stored[1]:
+        return stored[1][name]
+    return compute_table(name, executor, Q_(temperature, "degC"))
+
+
+def compute_table(name: str, executor=None, temperature=None) -> MotorTable:
+    """The table of :func:`motor`, computed (never read from ``data/motor_tables.json`` and not cached): each
+    piston motor's control-volume solves at the grid of :data:`CHAMBER_SPEEDS_RPM` x :data:`CHAMBER_PRESSURES_PSI`
+    and its rating, some seconds."""
+    if name not in MOTORS:
+        raise ValueError(f"motor = {name!r} is not one of {', '.join(MOTORS)}")
+    T = _temperature(temperature)
     speeds, pressures = np.array(CHAMBER_SPEEDS_RPM) * RPM, np.array(CHAMBER_PRESSURES_PSI) * PSI
     if name == "report's design":  # an axial motor: its rotor's inertia scaled by its modules, as the data say
         # from data/report_design.json, which a test holds to pmcalc.design's choice (the synthesis sits above)
@@ -366,3 +392,153 @@ def _motor(name: str, executor, temperature: float) -> MotorTable:
         return pdm_table(pdm_models.load(name.split()[1]), inertia, T)
     axial = MotorModel.from_data(modules=3)
     return ideal_table(float(axial.displacement.to("m**3/rev").m), inertia, name="ideal motor")
+
+
+# -- the piston motors' tables, precomputed ------------------------------------------------------------------------
+# Four tables of 117 control-volume solves and a rating each: some 12 s of CPU, and on a fresh clone the solver's
+# compilation besides (some 25 s), in every process that drills. tools/drilling_maps.py writes them to
+# data/motor_tables.json, stamped with tables_hash(); motor() reads them while the stamp is current and computes them
+# otherwise (slower, never different), and tests/test_drilling_maps.py fails on a stale file and compares the stored
+# tables with computed ones, number for number.
+
+#: The file of the precomputed tables (in ``data/``), and the motors it holds: the piston motors (the PDM's and
+#: the ideal motor's tables are closed forms, computed in a millisecond).
+TABLES_FILE = "motor_tables.json"
+STORED_MOTORS = PISTON_MOTORS
+#: The layers the tables depend on: every module below the dynamics (tests/test_layers.py: a module imports only
+#: from its own layer or a lower one) and this one; the modules above them (the simulation, the design, the
+#: studies, the report) are left out of the hash, so that a change there leaves the tables current.
+_ABOVE_TABLES = ("dynamics", "report", "design.py", "uncertainty.py", "sensitivity.py", "verdicts.py",
+                 "spec_sheet.py")
+
+
+class StaleTablesError(RuntimeError):
+    """The stored motor tables were computed from other data, code or versions than the current ones, or are
+    missing."""
+
+
+def _table_sources() -> list:
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1]
+    below = [p for p in sorted(root.rglob("*.py")) if p.relative_to(root).parts[0] not in _ABOVE_TABLES]
+    return [*below, Path(__file__).resolve()]
+
+
+def tables_hash() -> str:
+    """A hash of everything the piston motors' tables depend on: the numbers of every data file
+    (:func:`pmcalc.core.data.fingerprint`) and the report's design (``data/report_design.json``), the source of every
+    module below the dynamics layer and of this one, the versions of pmcalc and of the numeric libraries (CoolProp's
+    water among them), the grid and the temperature."""
+    import hashlib
+    import json
+    from importlib.metadata import version
+
+    from .. import __version__
+    from ..core.data import data_dir, fingerprint
+
+    root = _table_sources()[-1].parents[1]
+    h = hashlib.sha256()
+    names = sorted(p.name for p in data_dir().iterdir() if p.suffix in (".toml", ".csv"))
+    h.update(fingerprint(*names).encode())
+    h.update((data_dir() / "report_design.json").read_bytes())
+    for path in _table_sources():
+        h.update(str(path.relative_to(root).as_posix()).encode())
+        h.update(path.read_bytes())
+    libs = ("numpy", "scipy", "numba", "sympy", "pint", "CoolProp")
+    h.update(json.dumps({"pmcalc": __version__, **{lib: version(lib) for lib in libs},
+                         "grid": [CHAMBER_SPEEDS_RPM, CHAMBER_PRESSURES_PSI, list(STORED_MOTORS)],
+                         "temperature_degC": float(_temperature().m)}).encode())
+    return h.hexdigest()[:16]
+
+
+def _encode(a: np.ndarray) -> dict:
+    """An array as JSON: its shape and its float64 bytes (little-endian), xz-compressed and in base64: exact, and
+    some 4 % of the decimal text (a revolution repeats one chamber's period, so most of a table's values recur)."""
+    import base64
+    import lzma
+
+    a = np.ascontiguousarray(a, dtype="<f8")
+    return {"shape": list(a.shape), "float64_xz_base64": base64.b64encode(lzma.compress(a.tobytes())).decode()}
+
+
+def _decode(d: dict) -> np.ndarray:
+    import base64
+    import lzma
+
+    data = np.frombuffer(lzma.decompress(base64.b64decode(d["float64_xz_base64"])), dtype="<f8")
+    return data.reshape(d["shape"]).astype(float)  # a writable copy in the machine's order
+
+
+def _quantity(q) -> dict:
+    return {"m": float(q.m), "unit": str(q.units)}
+
+
+def _table_record(t: MotorTable) -> dict:
+    r = t.rating
+    rating_record = {"motor": r.motor, "temperature": _quantity(r.temperature), "pressure": _quantity(r.pressure),
+                     "binding": r.binding, "torque": _quantity(r.torque), "speed": _quantity(r.speed),
+                     "checks": [{"name": c.name, "value": _quantity(c.value), "limit": _quantity(c.limit),
+                                 "source": c.source} for c in r.checks]}
+    return {"name": t.name, "phi": _encode(t.phi), "omega": _encode(t.omega), "dp": _encode(t.dp),
+            "torque": _encode(t.torque), "flow": _encode(t.flow), "rotor_inertia": t.rotor_inertia,
+            "relief_pressure": t.relief_pressure, "displacement": t.displacement, "kind": t.kind,
+            "provenance": t.provenance, "stroke_angle": t.stroke_angle, "rating": rating_record}
+
+
+def _table_from(record: dict) -> MotorTable:
+    from ..strength import Check
+
+    q = lambda d: Q_(d["m"], d["unit"])  # noqa: E731
+    r = record["rating"]
+    rated = Rating(r["motor"], q(r["temperature"]), q(r["pressure"]), r["binding"], q(r["torque"]), q(r["speed"]),
+                   tuple(Check(c["name"], q(c["value"]), q(c["limit"]), c["source"]) for c in r["checks"]))
+    return MotorTable(record["name"], _decode(record["phi"]), _decode(record["omega"]), _decode(record["dp"]),
+                      _decode(record["torque"]), _decode(record["flow"]), float(record["rotor_inertia"]),
+                      float(record["relief_pressure"]), float(record["displacement"]), record["kind"],
+                      dict(record["provenance"]), stroke_angle=float(record["stroke_angle"]), rating=rated)
+
+
+def save_tables(tables: dict, path=None):
+    """Write ``tables`` ({name: :class:`MotorTable`} of :data:`STORED_MOTORS`, as :func:`compute_table` gives them)
+    with their hash to ``data/motor_tables.json`` (or ``path``); the path written."""
+    import json
+    from pathlib import Path
+
+    from ..core.data import data_dir
+
+    if list(tables) != list(STORED_MOTORS):
+        raise ValueError(f"tables: {', '.join(tables)} are not the stored motors {', '.join(STORED_MOTORS)}")
+    path = data_dir() / TABLES_FILE if path is None else Path(path)
+    record = {"inputs_hash": tables_hash(), "temperature_degC": float(_temperature().m),
+              "speeds_rpm": CHAMBER_SPEEDS_RPM, "pressures_psi": CHAMBER_PRESSURES_PSI,
+              "tables": {name: _table_record(t) for name, t in tables.items()}}
+    path.write_text(json.dumps(record, indent=1) + "\n")
+    return path
+
+
+def load_tables(path=None) -> tuple[float, dict]:
+    """The stored tables: (their temperature in degC, {name: :class:`MotorTable`}); raises :class:`StaleTablesError`
+    when the file is missing or stale (run ``tools/drilling_maps.py``)."""
+    import json
+    from pathlib import Path
+
+    from ..core.data import data_dir
+
+    path = data_dir() / TABLES_FILE if path is None else Path(path)
+    if not path.is_file():
+        raise StaleTablesError(f"{path} not found: run .venv/bin/python tools/drilling_maps.py")
+    record = json.loads(path.read_text())
+    if record.get("inputs_hash") != tables_hash():
+        raise StaleTablesError(f"{path.name} is stale (its inputs changed): run .venv/bin/python "
+                               "tools/drilling_maps.py")
+    return float(record["temperature_degC"]), {name: _table_from(r) for name, r in record["tables"].items()}
+
+
+@cache
+def _stored_tables():
+    """:func:`load_tables`, or None when the file is missing or stale (then :func:`motor` computes)."""
+    try:
+        return load_tables()
+    except StaleTablesError:
+        return None
