@@ -103,13 +103,16 @@ class Gap:
         return 2 * rho * Dh**2 / mu**2, self.width * mu / (2 * rho), lam, ratio
 
     def packed(self, rho: float, mu: float, tau_y: float = 0.0):
-        """(constants, ln Re table, its slopes) of the compiled gap flow (:func:`.compiled.gap`): the constants in
-        its order kx, kq, lam, K, u0, h, x_low, mode (for a yield stress ``tau_y`` > 0: the Bingham slot's
-        conductance and yield pressure difference first)."""
-        from .compiled import GAP_BINGHAM, GAP_LAMINAR, GAP_SHUT, GAP_TABLE
+        """(constants, ln Re table, its slopes) of the compiled gap flow (:func:`.compiled.gap`): the constants
+        packed by name (:data:`.compiled.GAP_FIELDS`: kx, kq, lam, K, u0, h, x_low, mode; for a yield stress
+        ``tau_y`` > 0: the Bingham slot's conductance and yield pressure difference first)."""
+        from .compiled import GAP_BINGHAM, GAP_LAMINAR, GAP_SHUT, GAP_TABLE, pack_gap
+
+        def block(kx, kq, lam, K, mode, u0=0.0, h=1.0, xlow=0.0):
+            return pack_gap(dict(kx=kx, kq=kq, lam=lam, K=K, u0=u0, h=h, xlow=xlow, mode=mode))
 
         if self.clearance == 0:
-            return np.array([1.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, GAP_SHUT]), np.zeros(2), np.zeros(2)
+            return block(1.0, 0.0, 1.0, 0.0, GAP_SHUT), np.zeros(2), np.zeros(2)
         kx, kq, lam, ratio = self.constants(rho, mu)
         K = self.loss_coefficient
         if tau_y < 0:
@@ -118,12 +121,14 @@ class Gap:
             empty = np.zeros(2)
             threshold = 2 * tau_y * self.length / self.clearance
             loss = K * rho / (2 * (self.width * self.clearance) ** 2)  # K_g rho u^2 / 2 with u = Q / (W_g c_r)
-            return np.array([kq * kx / lam, threshold, loss, 0.0, 0.0, 1.0, 0.0, GAP_BINGHAM]), empty, empty
+            # the Bingham slot's conductance g, yield pressure difference a and loss in the kx, kq, lam slots
+            # (compiled.GAP_G, GAP_A, GAP_LOSS)
+            return block(kq * kx / lam, threshold, loss, 0.0, GAP_BINGHAM), empty, empty
         if self.law == "laminar":
             empty = np.zeros(2)
-            return np.array([kx, kq, lam, K, 0.0, 1.0, 0.0, GAP_LAMINAR]), empty, empty
+            return block(kx, kq, lam, K, GAP_LAMINAR), empty, empty
         u, lr, sl = table(ratio, K, self.eccentricity)
-        return np.array([kx, kq, lam, K, u[0], u[1] - u[0], math.exp(u[0]), GAP_TABLE]), lr, sl
+        return block(kx, kq, lam, K, GAP_TABLE, u0=u[0], h=u[1] - u[0], xlow=math.exp(u[0])), lr, sl
 
     def flow_si(self, dp, rho: float, mu: float, tau_y: float = 0.0):
         """Q_l (m**3/s) from the higher pressure, at pressure differences ``dp`` (Pa; arrays): the compiled

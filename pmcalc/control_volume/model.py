@@ -310,7 +310,8 @@ class ChamberMotor:
         across = list(self.across_gaps().values())
         if not 1 <= len(across) <= 2:
             raise ValueError(f"the compiled solve takes one or two gaps across the piston, not {len(across)}")
-        slots = (("p_", across[0]), ("g_", self.gaps()["gland"]), ("b_", across[1] if len(across) > 1 else None))
+        slots = zip(compiled.GAPS, (across[0], self.gaps()["gland"], across[1] if len(across) > 1 else None),
+                    strict=True)  # the piston's gap, the gland, a second gap across
         values = dict(law=compiled.LAWS.index(self.module.cam.law), S=self.module.cam.stroke_si,
                       m=self.module.cam.harmonics, A=self.module.swept_area_si, V0=si.V_0, period=ports.period,
                       A_max=si.A_max, r0=r0, r1=r1, rr=ports.window_ramp(r0, r1), t0=t0, t1=t1,
@@ -323,8 +324,7 @@ class ChamberMotor:
         for prefix, gap in slots:
             shut = Gap(1.0, 0.0, 1.0)  # no second gap across: a shut one
             constants, lr, sl = (gap or shut).packed(op.rho, op.mu, op.yield_stress)  # in compiled.gap's order
-            values.update(zip((prefix + k for k in ("kx", "kq", "lam", "K", "u0", "h", "xlow", "mode")), constants,
-                              strict=True))
+            values.update(zip((prefix + k for k in compiled.GAP_FIELDS), constants, strict=True))
             tabs += [np.ascontiguousarray(lr, dtype=float), np.ascontiguousarray(sl, dtype=float)]
         return compiled.pack(values), tuple(tabs)
 
