@@ -39,7 +39,8 @@ from pmcalc import Q_  # noqa: E402
 from pmcalc.drillstring import Drillstring  # noqa: E402
 from pmcalc.drillstring import design as string_design  # noqa: E402
 from pmcalc.dynamics import drill_si, kernel, motor, mudline, studies  # noqa: E402
-from pmcalc.dynamics.simulate import bit, mud_line, pipe_loss_coefficients  # noqa: E402
+from pmcalc.dynamics.bit import bit  # noqa: E402
+from pmcalc.dynamics.simulate import mud_line, pipe_loss_coefficients  # noqa: E402
 
 NAME = "axial motor, 3 modules"
 FLOW, W, N = Q_(50, "gpm").to("m**3/s").m, Q_(3, "klbf").to("N").m, Q_(30, "rpm").to("rad/s").m

@@ -17,7 +17,10 @@ from pmcalc.control_volume import MotorModel
 from pmcalc.control_volume.rotary import RotaryMotorModel
 from pmcalc.core.units import sigfig
 from pmcalc.dynamics import TableRangeWarning, Wall, describe, drill, drill_si, kernel, motor, motors, studies
-from pmcalc.dynamics.simulate import Bit, bit, pipe_loss_coefficients, pipe_reynolds, stall_hold, wall_friction_si
+from pmcalc.dynamics.bit import Bit, bit
+from pmcalc.dynamics.record import stall_hold
+from pmcalc.dynamics.simulate import pipe_loss_coefficients, pipe_reynolds
+from pmcalc.dynamics.wall import wall_friction_si
 from pmcalc.equations import bit_rock
 from pmcalc.pdm import load
 from pmcalc.rating import rating
@@ -342,7 +345,7 @@ def test_the_pendulum_sticks_and_slips_as_kyllingstad_and_halsey():
 
 
 def _locked_rotor():
-    from pmcalc.dynamics.simulate import bit_inertia_si
+    from pmcalc.dynamics.bit import bit_inertia_si
     return bit_inertia_si()
 
 

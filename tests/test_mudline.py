@@ -11,7 +11,8 @@ import pytest
 from pmcalc import Q_
 from pmcalc import drillstring as ds
 from pmcalc.dynamics import drill, drill_si, kernel, motor, mudline
-from pmcalc.dynamics.simulate import bit, mud_line, mud_si, pipe_loss_coefficients
+from pmcalc.dynamics.bit import bit
+from pmcalc.dynamics.simulate import mud_line, mud_si, pipe_loss_coefficients
 
 GPM = Q_(1, "gpm").to("m**3/s").m
 PSI = 6894.757293168361

@@ -14,7 +14,8 @@ from pmcalc import Q_
 from pmcalc.control_volume import MotorModel, compiled
 from pmcalc.drillstring import Drillstring
 from pmcalc.dynamics import drill_si, kernel, motor, mudline
-from pmcalc.dynamics.simulate import BitTorques, bit, mud_line
+from pmcalc.dynamics.bit import BitTorques, bit
+from pmcalc.dynamics.simulate import mud_line
 
 N, PS, PE = Q_(200, "rpm"), Q_(2600, "psi"), Q_(2000, "psi")
 

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from pmcalc.dynamics import studies, wave
-from pmcalc.dynamics.simulate import wall_friction_si
+from pmcalc.dynamics.wall import wall_friction_si
 
 
 @pytest.fixture(scope="module")

@@ -132,7 +132,7 @@ class Pumps(NamedTuple):
 
 
 class BitRock(NamedTuple):
-    """The bit on the rock (:class:`pmcalc.dynamics.simulate.Bit`'s torques at the weight on bit's schedule) and the
+    """The bit on the rock (:class:`pmcalc.dynamics.bit.Bit`'s torques at the weight on bit's schedule) and the
     stall's hold time."""
 
     times: np.ndarray  # the weight on bit's schedule (s)
