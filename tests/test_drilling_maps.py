@@ -92,3 +92,11 @@ def test_every_table_is_c_ordered():
     # one memory layout: the drilling step is compiled once for every motor, not once per layout
     assert all(motors.motor(name).torque.flags.c_contiguous and motors.motor(name).flow.flags.c_contiguous
                for name in motors.MOTORS)
+
+
+def test_a_fortran_ordered_table_is_refused():
+    import dataclasses
+
+    table = motors.motor(next(iter(motors.MOTORS)))
+    with pytest.raises(ValueError, match="torque table must be C-ordered"):
+        dataclasses.replace(table, torque=np.asfortranarray(table.torque))

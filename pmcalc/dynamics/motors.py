@@ -129,10 +129,11 @@ class MotorTable:
             raise ValueError(f"motor {self.name!r}: relief pressure {sigfig(self.relief_pressure / PSI)} psi is not "
                              f"its rating {sigfig(self.rating.pressure.to('psi').m)} psi")
         # one memory layout for every table: numba compiles the simulation's step once per layout of its arrays
-        # (on a fresh clone some 6 s more for a second one), and a chamber table comes out of its transposes
-        # Fortran-ordered
+        # (on a fresh clone some 6 s more for a second one); the builders below hand over C-ordered arrays
         for key in ("torque", "flow"):
-            object.__setattr__(self, key, np.ascontiguousarray(getattr(self, key), dtype=float))
+            if not getattr(self, key).flags.c_contiguous:
+                raise ValueError(f"motor {self.name!r}: its {key} table must be C-ordered "
+                                 "(numpy.ascontiguousarray): the drilling step is compiled for that layout")
 
     @property
     def max_speed(self) -> float:
@@ -198,8 +199,8 @@ def _linear_table(name, displacement, efficiency, slip, rotor_inertia, relief_pr
     W, P = np.meshgrid(omega, dp, indexing="ij")
     torque = r[:, None, None] * (efficiency * displacement * P / (2 * math.pi))[None]
     flow = r[:, None, None] * (displacement * W / (2 * math.pi))[None] + slip * P[None]
-    return MotorTable(name, phi, omega, dp, torque, flow, rotor_inertia, relief_pressure, displacement, kind,
-                      provenance, rating=rated)
+    return MotorTable(name, phi, omega, dp, np.ascontiguousarray(torque), np.ascontiguousarray(flow), rotor_inertia,
+                      relief_pressure, displacement, kind, provenance, rating=rated)
 
 
 def ideal_table(displacement: float, rotor_inertia: float, name: str = "ideal motor",
@@ -304,7 +305,8 @@ def chamber_table(model: ChamberMotor, rotor_inertia: float, speeds, pressures, 
     source = ("chapter 9: the rotary modules' control-volume model's periodic states, angle-resolved" if rotary else
               "chapters 4-5: the control-volume model's periodic states, angle-resolved")
     return MotorTable(name or table_name(model), phi, np.concatenate([[0.0], speeds]),
-                      np.concatenate([[0.0], pressures]), t, q, rotor_inertia, float(r.pressure.to("Pa").m), D,
+                      np.concatenate([[0.0], pressures]), np.ascontiguousarray(t), np.ascontiguousarray(q),
+                      rotor_inertia, float(r.pressure.to("Pa").m), D,
                       "rotary" if rotary else "axial",
                       {"model": source, "braking points": int((~amap["motoring"]).sum()), "rating": str(r)},
                       stroke_angle=math.pi / model.module.cam.harmonics, rating=r)
@@ -494,7 +496,8 @@ def _table_from(record: dict) -> MotorTable:
     rated = Rating(r["motor"], q(r["temperature"]), q(r["pressure"]), r["binding"], q(r["torque"]), q(r["speed"]),
                    tuple(Check(c["name"], q(c["value"]), q(c["limit"]), c["source"]) for c in r["checks"]))
     return MotorTable(record["name"], _decode(record["phi"]), _decode(record["omega"]), _decode(record["dp"]),
-                      _decode(record["torque"]), _decode(record["flow"]), float(record["rotor_inertia"]),
+                      np.ascontiguousarray(_decode(record["torque"])), np.ascontiguousarray(_decode(record["flow"])),
+                      float(record["rotor_inertia"]),
                       float(record["relief_pressure"]), float(record["displacement"]), record["kind"],
                       dict(record["provenance"]), stroke_angle=float(record["stroke_angle"]), rating=rated)
 
