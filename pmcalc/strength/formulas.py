@@ -25,7 +25,7 @@ from scipy.optimize import brentq
 from scipy.special import ellipe, ellipk
 
 from ..core.data import Parameter, load_parameters
-from ..core.quantities import arg
+from ..core.quantities import arg, twin
 from ..core.units import Q_, require_range
 
 #: The contact models: the exact elliptical Hertz contact (the checks' default) and the equivalent circle of
@@ -209,16 +209,34 @@ def ball_contact_si(F_N: float, contact: str, ball_diameter: float | None = None
 
 # -- quantities in and out ----------------------------------------------------------------------------------------
 def ksi(x_si):
-    """An SI stress (Pa; a float or an array) as a quantity in ksi."""
+    """Quantity (ksi): the stress, computed in Pa (a float or an array)"""
     x = np.asarray(x_si, dtype=float)
     return Q_(x.item() if x.ndim == 0 else x, "Pa").to("ksi")
 
 
 def absolute_pressure_si(value, name: str) -> float:
-    """An absolute pressure (a quantity, at least 0) in Pa, refused by its parameter's ``name`` outside its range."""
+    """Quantity (psi): an absolute pressure, at least 0 (refused by its parameter's name outside its range)"""
     return float(arg(value, name, "P", low=0.0, low_inclusive=True, absolute=True))
 
 
+def _inner_diameter(value, name: str) -> float:
+    """Quantity (in) or None: the tube's bore, None for a solid shaft; at most d_outer (checked by the SI core)"""
+    return 0.0 if value is None else float(arg(value, name, "D_i"))
+
+
+def _ksi_each(stresses):
+    """tuple of Quantity (ksi): (hoop, radial, von Mises) stress, computed in Pa"""
+    return tuple(ksi(x) for x in stresses)
+
+
+def _contact_model(value, name: str) -> str:
+    """str: the contact model, "elliptic" (exact) or "equivalent" (the synthesis' circle)"""
+    if value not in CONTACT_MODELS:
+        raise ValueError(f"{name} = {value!r} is not one of {', '.join(CONTACT_MODELS)}")
+    return value
+
+
+@twin(torsion_shear_si, ksi, torque="T_r", d_outer="D_o", d_inner=_inner_diameter)
 def torsion_shear(torque, d_outer, d_inner=None):
     """The shear stress at the surface of a shaft (``d_inner`` None) or a tube under a torque (ksi).
 
@@ -226,26 +244,20 @@ def torsion_shear(torque, d_outer, d_inner=None):
     >>> round(torsion_shear(Q_(1000, "ft*lbf"), Q_(1, "in")).to("ksi").m, 2)  # 16 x 12000 / pi
     61.12
     """
-    T = arg(torque, "torque", "T_r")
-    d_o = float(arg(d_outer, "d_outer", "D_o"))
-    d_i = 0.0 if d_inner is None else float(arg(d_inner, "d_inner", "D_i", high=d_o))
-    return ksi(torsion_shear_si(T, d_o, d_i))
 
 
+@twin(lame_stresses_si, _ksi_each, p_in=absolute_pressure_si, p_out=absolute_pressure_si, r_in="r", r_out="r")
 def lame_stresses(p_in, p_out, r_in, r_out):
     """(hoop, radial, von Mises) at the bore of a closed thick-walled cylinder (ksi); absolute pressures,
-    :func:`lame_stresses_si`.
+    :func:`lame_stresses_si` (which refuses r_out at or below r_in).
 
     >>> from pmcalc import Q_
     >>> [round(s.to("ksi").m, 3) for s in lame_stresses(Q_(1, "ksi"), Q_(1, "ksi"), Q_(1, "in"), Q_(2, "in"))]
     [-1.0, -1.0, 0.0]
     """
-    p_i, p_o = absolute_pressure_si(p_in, "p_in"), absolute_pressure_si(p_out, "p_out")
-    a = float(arg(r_in, "r_in", "r"))
-    b = float(arg(r_out, "r_out", "r", low=a))
-    return tuple(ksi(s) for s in lame_stresses_si(p_i, p_o, a, b))
 
 
+@twin(blade_bending_si, ksi, differential_pressure="Delta_p_m", span="r", thickness="t_b")
 def blade_bending(differential_pressure, span, thickness):
     """The root bending stress of a blade or vane, 3 dp b^2 / t^2 (ksi).
 
@@ -253,10 +265,9 @@ def blade_bending(differential_pressure, span, thickness):
     >>> round(blade_bending(Q_(1500, "psi"), Q_(0.5, "in"), Q_(0.1875, "in")).to("ksi").m, 3)
     32.0
     """
-    dp = arg(differential_pressure, "differential_pressure", "Delta_p_m")
-    return ksi(blade_bending_si(dp, float(arg(span, "span", "r")), float(arg(thickness, "thickness", "t_b"))))
 
 
+@twin(ball_contact_si, ksi, normal_force=("N", {"low": 0.0, "low_inclusive": True}), contact=_contact_model)
 def ball_contact(normal_force, contact: str = "elliptic"):
     """The Hertz peak pressure of the design's ball (``data/design.toml``: 3/8 in, groove 0.52) on a straight
     track at a normal force (ksi); ``contact`` "elliptic" (exact) or "equivalent" (the synthesis' circle).
@@ -265,6 +276,4 @@ def ball_contact(normal_force, contact: str = "elliptic"):
     >>> round(ball_contact(Q_(1000, "lbf")).to("ksi").m, 1)
     476.1
     """
-    F = float(arg(normal_force, "normal_force", "N", low=0.0, low_inclusive=True))
-    return ksi(ball_contact_si(F, contact))
 
