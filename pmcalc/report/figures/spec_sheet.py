@@ -56,7 +56,8 @@ def draw_handbook_chart(data: dict, sheet, fig=None):
     differential pressure, a colour per flow; bottom: shaft power (left, solid) and overall efficiency (right,
     dashed). The rating is marked at 20 C (dashed) and 300 C (dotted, where the motor has one), the stall (the PDM's)
     as a red line; the legends sit above the panels, off the data."""
-    fig = fig or figure(7.6)
+    # 6.3 in: the chart, its heading, summary and caption on one printed page
+    fig = fig or figure(6.3)
     top, bottom = fig.subplots(2, 1, sharex=True)
     top_r, bottom_r = top.twinx(), bottom.twinx()
     dp = data["pressures"].to("psi").m
