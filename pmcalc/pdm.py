@@ -30,7 +30,7 @@ import numpy as np
 import pint
 
 from .core.data import DataError, load_parameters, load_pdm_survey
-from .core.quantities import arg, result
+from .core.quantities import arg, result, twin
 from .core.units import Q_, sigfig
 from .equations import numeric
 from .equations.pdm import relations
@@ -45,6 +45,63 @@ RELATIONS = relations()
 @cache
 def _form(name: str, target: str) -> NumericForm:
     return NumericForm(RELATIONS[name], target)
+
+
+# -- the quantity layer's arguments: the motor's own rating, unless asked to extrapolate -----------------------
+
+def _differential_pressure(value, name, call):
+    """Quantity (psi): differential pressure across the motor (Delta_p_m), valid [0, its stall differential
+    pressure], or [0, inf) with ``extrapolate``"""
+    motor = call.arguments["self"]
+    stall = np.inf if call.arguments["extrapolate"] else motor.stall_differential_pressure.to("Pa").m
+    return arg(value, name, "Delta_p_m", high=stall, high_inclusive=True)
+
+
+def _flow_rate(value, name, call):
+    """Quantity (gpm): flow rate through the motor (Q), valid [its minimum, its maximum flow], or (0, inf) with
+    ``extrapolate``"""
+    motor = call.arguments["self"]
+    if call.arguments["extrapolate"]:
+        return arg(value, name, "Q", low=0.0)
+    return arg(value, name, "Q", low=motor.flow_min.to("m**3/s").m, low_inclusive=True,
+               high=motor.flow_max.to("m**3/s").m, high_inclusive=True)
+
+
+def _extrapolate(value, name) -> bool:
+    """bool: whether to leave the motor's rating (its flow range and stall) for the symbols' own ranges"""
+    if not isinstance(value, bool | np.bool_):
+        raise TypeError(f"{name} = {value!r} is not a bool")
+    return bool(value)
+
+
+def _turning(value, call):
+    """the SI result once the rotor turns: refused where the slip at the differential pressure takes all the flow"""
+    motor = call.arguments["self"]
+    n = motor.speed_si(_flow_rate(call.arguments["flow_rate"], "flow_rate", call),
+                       _differential_pressure(call.arguments["differential_pressure"], "differential_pressure", call))
+    if np.any(np.asarray(n) <= 0):
+        raise ValueError(f"motor {motor.name}: the slip at this differential pressure takes all the flow "
+                         f"(flow_rate too low for differential_pressure): the rotor would not turn")
+    return value
+
+
+def _speed_out(n, call):
+    """Quantity (rpm): output speed (N_m), refused where the slip takes all the flow"""
+    return result(_turning(n, call), "N_m")
+
+
+def _power_out(power, call):
+    """Quantity (hp): shaft power (P_m), refused where the slip takes all the flow"""
+    return result(_turning(power, call), "P_m")
+
+
+def _efficiency_out(eta):
+    """float: the overall efficiency (eta)"""
+    eta = np.asarray(eta, dtype=float)
+    return eta.item() if eta.ndim == 0 else eta
+
+
+_RATED = dict(options=("extrapolate",), extrapolate=_extrapolate)
 
 
 @dataclass(frozen=True)
@@ -106,47 +163,28 @@ class PDM:
         p = self.parameters_si
         return _form("efficiency", "eta")(Q=q, C_s=p["C_s"], eta_m=p["eta_m"], Delta_p_m=dp)
 
-    # -- argument checks ------------------------------------------------------------------
-    def _dp(self, differential_pressure, extrapolate: bool):
-        # The symbol's range (>= 0), narrowed to the motor's rating unless asked to extrapolate.
-        stall = np.inf if extrapolate else self.stall_differential_pressure.to("Pa").m
-        return arg(differential_pressure, "differential_pressure", "Delta_p_m", high=stall, high_inclusive=True)
-
-    def _q(self, flow_rate, extrapolate: bool):
-        if extrapolate:
-            return arg(flow_rate, "flow_rate", "Q", low=0.0)
-        return arg(flow_rate, "flow_rate", "Q", low=self.flow_min.to("m**3/s").m, low_inclusive=True,
-                   high=self.flow_max.to("m**3/s").m, high_inclusive=True)
-
-    # -- the model --------------------------------------------------------------------------
+    # -- the model (quantities; each a twin of its SI core, within the motor's rating) ---------------------
+    @twin("torque_si", "T", differential_pressure=_differential_pressure, **_RATED)
     def torque(self, differential_pressure, *, extrapolate: bool = False):
         """Output torque at a differential pressure (ft*lbf); linear in dp through the origin."""
-        return result(self.torque_si(self._dp(differential_pressure, extrapolate)), "T")
 
+    @twin("speed_si", _speed_out, flow_rate=_flow_rate, differential_pressure=_differential_pressure, **_RATED)
     def speed(self, flow_rate, differential_pressure, *, extrapolate: bool = False):
         """Output speed (rpm): the flow less the slip at this dp, over the displacement."""
-        n = self.speed_si(self._q(flow_rate, extrapolate), self._dp(differential_pressure, extrapolate))
-        if np.any(np.asarray(n) <= 0):
-            raise ValueError(f"motor {self.name}: the slip at this differential pressure takes all the flow "
-                             f"(flow_rate too low for differential_pressure): the rotor would not turn")
-        return result(n, "N_m")
 
+    @twin("output_power_si", _power_out, flow_rate=_flow_rate, differential_pressure=_differential_pressure,
+          **_RATED)
     def output_power(self, flow_rate, differential_pressure, *, extrapolate: bool = False):
         """Shaft power (hp), eq. (4) with this motor's torque and speed."""
-        t = self.torque(differential_pressure, extrapolate=extrapolate)
-        n = self.speed(flow_rate, differential_pressure, extrapolate=extrapolate)
-        return result(numeric(4, "P_m")(T=t.to("N*m").m, N_m=n.to("rev/s").m), "P_m")
 
+    @twin("hydraulic_power_si", "P_h", flow_rate=_flow_rate, differential_pressure=_differential_pressure, **_RATED)
     def hydraulic_power(self, flow_rate, differential_pressure, *, extrapolate: bool = False):
         """Hydraulic power delivered to the motor, Q dp (hp)."""
-        q, dp = self._q(flow_rate, extrapolate), self._dp(differential_pressure, extrapolate)
-        return result(self.hydraulic_power_si(q, dp), "P_h")
 
+    @twin("efficiency_si", _efficiency_out, flow_rate=_flow_rate, differential_pressure=_differential_pressure,
+          **_RATED)
     def efficiency(self, flow_rate, differential_pressure, *, extrapolate: bool = False):
         """Overall efficiency P_m / P_h = eta_m (1 - C_s dp / Q) (derived by sympy)."""
-        q, dp = self._q(flow_rate, extrapolate), self._dp(differential_pressure, extrapolate)
-        eta = np.asarray(self.efficiency_si(q, dp), dtype=float)
-        return eta.item() if eta.ndim == 0 else eta
 
     @property
     def torque_factor(self) -> pint.Quantity:

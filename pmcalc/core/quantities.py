@@ -150,7 +150,7 @@ def _range_text(meta, narrow: dict) -> str:
     return f"{lo}, {hi}" + (f" {label(meta.unit)}" if meta.unit else "")
 
 
-def twin(si_function, returns, *, pointwise: bool = False, **parameters):
+def twin(si_function, returns, *, pointwise: bool = False, options: tuple = (), **parameters):
     """A decorator that generates a quantity function (or method) from its SI twin and the symbol table.
 
     The decorated function is a stub: its signature (names, defaults, keyword-only markers) and its docstring
@@ -165,6 +165,11 @@ def twin(si_function, returns, *, pointwise: bool = False, **parameters):
     its docstring's first line describes it, as :func:`speed_result` does). ``pointwise``: the SI twin takes scalars
     only (a quadrature, a cached state), so it is called at each point of the broadcast arguments (numpy's
     ``vectorize``) and the results gathered into an array of their shape.
+
+    A range that depends on the call (a motor's own rating, unless asked to extrapolate): a converter, or the
+    ``returns`` callable, that takes a third (second) argument gets the call's bound arguments
+    (:class:`inspect.BoundArguments`: ``call.arguments["self"]``, the other parameters as given). ``options`` name
+    parameters that only such converters read (a flag like ``extrapolate``): converted, not passed to the SI twin.
 
     A numpydoc ``Parameters`` block (where the stub has parameters) and a ``Returns`` block, with each symbol's
     meaning, unit and valid range, is generated into the docstring, after its summary: units are written once, in
@@ -187,13 +192,26 @@ def twin(si_function, returns, *, pointwise: bool = False, **parameters):
         unknown = [p for p in parameters if p not in params]
         if missing or unknown:
             raise TypeError(f"twin of {stub.__qualname__}: no converter for {missing}, no parameter {unknown}")
+        unknown_options = [p for p in options if p not in params]
+        if unknown_options:
+            raise TypeError(f"twin of {stub.__qualname__}: options {unknown_options} are not parameters")
+
+        def takes(function, count):  # whether ``function`` takes ``count`` positional arguments (the call's context)
+            try:
+                return len(inspect.signature(function).parameters) >= count
+            except (TypeError, ValueError):  # a builtin without a signature: the value (and name) only
+                return False
+
         converters, lines = {}, ["", "Parameters", "----------"] if params else []
+        contextual = set()
         for p in params:
             spec = parameters[p]
             default = sig.parameters[p].default
             tail = "" if default is inspect.Parameter.empty else f", default {default!r}"
             if callable(spec):
                 converters[p] = spec
+                if takes(spec, 3):
+                    contextual.add(p)
                 doc = (inspect.getdoc(spec) or "").splitlines()
                 lines += [f"{p} : {doc[0] if doc else 'see the summary'}{tail}"]
                 continue
@@ -206,7 +224,9 @@ def twin(si_function, returns, *, pointwise: bool = False, **parameters):
             doc = (inspect.getdoc(returns) or "").splitlines()
             lines += ["", "Returns", "-------", doc[0] if doc else "Quantity"]
             convert_out = returns
+            out_in_context = takes(returns, 2)
         else:
+            out_in_context = False
             out = info(returns)
             lines += ["", "Returns", "-------", f"Quantity ({label(out.unit)})" if out.unit else "float",
                       f"    {out.meaning} ({returns})"]
@@ -219,8 +239,9 @@ def twin(si_function, returns, *, pointwise: bool = False, **parameters):
 
         # The SI twin's arguments: by keyword where its parameters are named for the symbols (eq. 11's A_p, p_1,
         # ...), else in the stub's order.
+        forwarded = [p for p in params if p not in options]
         keys = [parameters[p] if isinstance(parameters[p], str) else
-                (parameters[p][0] if isinstance(parameters[p], tuple) else None) for p in params]
+                (parameters[p][0] if isinstance(parameters[p], tuple) else None) for p in forwarded]
         si_names = set() if method else set(inspect.signature(si_function).parameters)
         by_keyword = not method and all(k in si_names for k in keys)
 
@@ -236,14 +257,20 @@ def twin(si_function, returns, *, pointwise: bool = False, **parameters):
         def wrapper(*args, **kwargs):
             bound = sig.bind(*args, **kwargs)
             bound.apply_defaults()
-            values = [converters[p](bound.arguments[p], p) for p in params]
+            converted = {p: converters[p](bound.arguments[p], p, bound) if p in contextual else
+                         converters[p](bound.arguments[p], p) for p in params}
+            values = [converted[p] for p in forwarded]
+
+            def out(value):
+                return convert_out(value, bound) if out_in_context else convert_out(value)
+
             if method:
                 core = getattr(bound.arguments["self"], si_function)
                 # A property's twin may be an SI attribute (a number or an array, read) or a method (called).
                 if not params and not callable(core):
-                    return convert_out(core)
-                return convert_out(call(core, values))
-            return convert_out(call(si_by_keyword if by_keyword else si_function, values))
+                    return out(core)
+                return out(call(core, values))
+            return out(call(si_by_keyword if by_keyword else si_function, values))
 
         wrapper.__doc__ = head + ("\n" + block if block else "") + ("\n\n" + rest if rest else "")
         wrapper.__twin_of__ = si_function if isinstance(si_function, str) else si_function.__name__

@@ -236,12 +236,8 @@ def test_a_pointwise_twin_calls_its_scalar_core_at_each_point():
     assert isinstance(power(Q_(1000, "ft*lbf"), Q_(100, "rpm")).m, float)
 
 
-# The hand-written twins left in these modules, each for a reason twin cannot honestly generate:
+# The hand-written quantity functions left in these modules, each for a reason twin cannot honestly generate:
 LEFT_HAND_WRITTEN = {
-    # the valid flow and differential pressure are the motor's rating unless extrapolate=True; speed refuses a
-    # slip that takes all the flow; output_power is eq. (4) of the torque and speed methods; efficiency a float
-    "pmcalc.pdm.PDM.torque", "pmcalc.pdm.PDM.speed", "pmcalc.pdm.PDM.output_power", "pmcalc.pdm.PDM.hydraulic_power",
-    "pmcalc.pdm.PDM.efficiency",
     # a list of (mode, order, rpm, Hz) tuples; its SI twin takes the frequencies and a range in rev/s
     "pmcalc.drillstring.resonances",
     # a Water of seven properties, the pressure's range the vapour pressure at each temperature
@@ -273,3 +269,30 @@ def test_no_hand_written_twin_is_added_back():
     found = set().union(*(hand_written_twins(m) for m in MODULES))
     assert found == LEFT_HAND_WRITTEN, f"hand-written twins: added {sorted(found - LEFT_HAND_WRITTEN)}, " \
                                        f"retired {sorted(LEFT_HAND_WRITTEN - found)}"
+
+
+def test_the_pdm_twins_keep_the_motor_s_rating():
+    """PDM's methods are generated with their ranges from the call (the motor's rating, unless extrapolate)."""
+    from pmcalc import pdm
+
+    motor = pdm.load("288-56-3")
+    dp = Q_(500, "psi")
+    q = motor.flow_min * 1.5
+    assert motor.torque(dp).to("N*m").m == motor.torque_si(dp.to("Pa").m)
+    assert motor.speed(q, dp).to("rev/s").m == pytest.approx(motor.speed_si(q.to("m**3/s").m, dp.to("Pa").m),
+                                                             rel=1e-15)
+    assert motor.efficiency(q, dp) == pytest.approx(motor.efficiency_si(q.to("m**3/s").m, dp.to("Pa").m), rel=1e-15)
+    assert isinstance(motor.efficiency(q, dp), float)
+    # eq. (4) on the SI core: 2 pi T N
+    assert motor.output_power(q, dp).to("W").m == pytest.approx(
+        2 * math.pi * motor.torque_si(dp.to("Pa").m) * motor.speed_si(q.to("m**3/s").m, dp.to("Pa").m), rel=1e-14)
+    beyond = motor.stall_differential_pressure * 1.1
+    with pytest.raises(ValueError, match="differential_pressure"):
+        motor.torque(beyond)
+    assert motor.torque(beyond, extrapolate=True).m > motor.torque(motor.stall_differential_pressure).m
+    with pytest.raises(ValueError, match="flow_rate"):
+        motor.speed(motor.flow_max * 1.1, dp)
+    with pytest.raises(TypeError, match="extrapolate"):
+        motor.torque(dp, extrapolate="yes")
+    for method in (motor.torque, motor.speed, motor.output_power, motor.hydraulic_power, motor.efficiency):
+        assert hasattr(method, "__twin_of__") and "Parameters" in method.__doc__
