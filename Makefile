@@ -25,6 +25,7 @@ _vendor/mathjax/tex-chtml.js: $(STAMP)
 
 ## book: build the HTML report in _build/html (warnings and cell errors are fatal)
 book: $(STAMP) _vendor/mathjax/tex-chtml.js
+	$(PY) tools/execute_book.py
 	$(VENV)/bin/jupyter-book build . -W -n --keep-going
 	$(PY) tools/downloads.py _build/html
 

@@ -7,8 +7,9 @@ exclude_patterns: [.venv, _build, _vendor, README.md, tests, benchmarks, data, p
                    "**/.ipynb_checkpoints", .pytest_cache, .hypothesis]
 
 execute:
-  # pmcalc changes are invisible to the notebook cache: always re-execute.
-  execute_notebooks: force
+  # tools/execute_book.py (make book's first step) executes every notebook afresh, in parallel, into the cache
+  # (_build/.jupyter_cache) this build reads: pmcalc changes, which the cache cannot see, are never served stale.
+  execute_notebooks: cache
   timeout: 300
   allow_errors: false
 

@@ -56,9 +56,9 @@ def readable(audit: dict) -> dict:
             "pdf_min_pt": None if audit["min_pt"] is None else round(audit["min_pt"] * scale, 2)}
 
 
-def collect(executed: Path, fonts: dict | None = None):
+def collect(executed: Path, fonts: dict | None = None, glue_dir: Path | None = None):
     """Per chapter: its figures' CSV texts by name, and its tables (title, rows); ``fonts`` collects each figure's
-    font audit by name."""
+    font audit by name; ``glue_dir`` is the folder of myst-nb's ``.glue.json`` files (default ``executed``)."""
     out = {}
     for nb_path in sorted(executed.glob("*.ipynb")):
         nb = json.loads(nb_path.read_text())
@@ -81,7 +81,7 @@ def collect(executed: Path, fonts: dict | None = None):
                     if table:
                         tables.append(table)
         # myst-nb keeps what a chapter glues (the spec sheets' and the conclusions' figures) beside it
-        glued_file = nb_path.with_suffix(".glue.json")
+        glued_file = (glue_dir or executed) / f"{nb_path.stem}.glue.json"
         if glued_file.is_file():
             for key, output in json.loads(glued_file.read_text()).items():
                 data = output.get("data", {}) if isinstance(output, dict) else {}
@@ -124,7 +124,10 @@ def main():
     parser.add_argument("--pdf", type=Path, default=None)
     args = parser.parse_args()
     site = args.html.resolve()
-    executed = site.parent / "jupyter_execute" / "chapters"
+    # the notebooks executed whole by tools/execute_book.py (make book); the build's own copies otherwise
+    built = site.parent / "jupyter_execute" / "chapters"
+    executed = site.parent / "executed" / "chapters"
+    executed = executed if executed.is_dir() else built
     target = site / "_downloads" / "pmcalc"
     if target.exists():
         shutil.rmtree(target)
@@ -132,7 +135,7 @@ def main():
     (target / "tables").mkdir()
     shutil.copytree(ROOT / "data", target / "data")
     fonts = {}
-    found = collect(executed, fonts)
+    found = collect(executed, fonts, glue_dir=built)
     (target / "fonts.json").write_text(json.dumps(fonts, indent=1) + "\n", encoding="utf-8")
     items = []
     for chapter, (figures, tables) in found.items():
