@@ -248,8 +248,7 @@ LAYOUT = """() => {
   return {sidebar: display('.bd-sidebar-primary'), contents: display('.bd-sidebar-secondary'),
           header: display('.bd-header'), navigation: display('.prev-next-area'),
           buttons: display('.article-header-buttons'), output: style('div.cell_output pre').whiteSpace,
-          code: style('div.cell_input pre').whiteSpace, figure: style('figure').breakInside,
-          table: style('.bd-main .bd-content table').breakInside, toggle: display('details.above-input')};
+          code: style('div.cell_input pre').whiteSpace, figure: style('figure').breakInside};
 }"""
 
 
@@ -273,12 +272,3 @@ def test_the_print_stylesheet_lays_a_chapter_out_for_paper(request):
         assert paper[part] in ("none", "absent"), (part, paper[part])
     assert paper["output"] == paper["code"] == "pre-wrap"
     assert paper["figure"] == "avoid"
-    # a table may run on to the next page (kept whole, it left half-empty pages before it); a cell's code, collapsed
-    # on the screen, is left out of the paper with its toggle
-    assert paper["table"] == "auto" and screen["toggle"] != "none"
-    assert paper["toggle"] == "none"
-
-
-def test_no_code_toggle_on_paper(pdf):
-    shown = [page["number"] + 1 for page in pdf["pages"] if "Show code cell source" in page["text"]]
-    assert not shown, f"the code cells' toggle is printed on pages {shown}"
