@@ -74,25 +74,22 @@ def _extrapolate(value, name) -> bool:
     return bool(value)
 
 
-def _turning(value, call):
-    """the SI result once the rotor turns: refused where the slip at the differential pressure takes all the flow"""
-    motor = call.arguments["self"]
-    n = motor.speed_si(_flow_rate(call.arguments["flow_rate"], "flow_rate", call),
-                       _differential_pressure(call.arguments["differential_pressure"], "differential_pressure", call))
-    if np.any(np.asarray(n) <= 0):
-        raise ValueError(f"motor {motor.name}: the slip at this differential pressure takes all the flow "
-                         f"(flow_rate too low for differential_pressure): the rotor would not turn")
-    return value
-
-
 def _speed_out(n, call):
     """Quantity (rpm): output speed (N_m), refused where the slip takes all the flow"""
-    return result(_turning(n, call), "N_m")
+    if np.any(np.asarray(n) <= 0):  # the speed is the test itself: no second solve
+        raise ValueError(f"motor {call.arguments['self'].name}: the slip at this differential pressure takes all "
+                         f"the flow (flow_rate too low for differential_pressure): the rotor would not turn")
+    return result(n, "N_m")
 
 
 def _power_out(power, call):
     """Quantity (hp): shaft power (P_m), refused where the slip takes all the flow"""
-    return result(_turning(power, call), "P_m")
+    # the speed's own check: eq. (4)'s power is 0 at dp = 0 whether or not the rotor turns
+    motor = call.arguments["self"]
+    _speed_out(motor.speed_si(_flow_rate(call.arguments["flow_rate"], "flow_rate", call),
+                              _differential_pressure(call.arguments["differential_pressure"], "differential_pressure",
+                                                     call)), call)
+    return result(power, "P_m")
 
 
 def _efficiency_out(eta):
